@@ -1,0 +1,39 @@
+# eunoe_add_test(NAME <name> SOURCES <files...> [LIBRARIES <areas...>] [RANKS <n>]
+#                [LABELS <labels...>] [TIMEOUT <s>] [ARGS <args...>])
+# LIBRARIES: the areas it links (core, closures, dem, fluid, coupling; default core).
+# Builds one test executable from its sources, links libeunoe and registers it with ctest.
+# The executable must exit non-zero when the physical fact it checks does not hold.
+function(eunoe_add_test)
+  cmake_parse_arguments(T "" "NAME;RANKS;TIMEOUT" "SOURCES;LABELS;ARGS;LIBRARIES" ${ARGN})
+  add_executable(test_${T_NAME} ${T_SOURCES})
+  if(NOT T_LIBRARIES)
+    set(T_LIBRARIES core)
+  endif()
+  foreach(_a ${T_LIBRARIES})
+    target_link_libraries(test_${T_NAME} eunoe_${_a})
+  endforeach()
+  deal_ii_setup_target(test_${T_NAME})
+  if(T_RANKS AND T_RANKS GREATER 1)
+    add_test(NAME ${T_NAME}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${T_RANKS}
+                     --oversubscribe $<TARGET_FILE:test_${T_NAME}> ${T_ARGS}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    add_test(NAME ${T_NAME} COMMAND test_${T_NAME} ${T_ARGS}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "EUNOE_SOURCE_DIR=${CMAKE_SOURCE_DIR};EUNOE_SHARED_DIR=${EUNOE_SHARED_DIR};EUNOE_BINARY_DIR=${CMAKE_BINARY_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(T_LABELS)
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+find_package(MPI QUIET)
+if(NOT MPIEXEC_EXECUTABLE)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+  set(MPIEXEC_NUMPROC_FLAG "-np")
+endif()
