@@ -1,0 +1,59 @@
+"""Pseudo-steady state of a bed (thesis 6.5): the porosity is in the steady state once
+it has come within a band around its mean over the last ``window`` seconds (5 s in the
+thesis); averages and standard deviations are taken from then on (the thesis compares
+5 s after that moment: ``delay``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class SteadyState:
+    reached: bool
+    time: float          # first output time inside the band (nan if never)
+    index: int           # its index (-1 if never)
+    window_mean: float   # mean over the last window
+    band: float          # half-width of the band
+
+
+@dataclass
+class TimeStatistics:
+    start: float
+    mean: float
+    std: float
+    n: int
+
+
+def find_pseudo_steady_state(times: np.ndarray, values: np.ndarray, window: float = 5.0,
+                             band: float | None = None, n_sigma: float = 3.0) -> SteadyState:
+    """First output time at which ``values`` enter [m - band, m + band], m the mean over
+    t >= t_end - window. Without ``band``, band = n_sigma times the standard deviation
+    over that window (the fluctuation the pseudo-steady state itself shows)."""
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    ok = np.isfinite(values)
+    times, values = times[ok], values[ok]
+    if len(times) == 0:
+        return SteadyState(False, float("nan"), -1, float("nan"), float("nan"))
+    last = times >= times[-1] - window
+    m = float(np.mean(values[last]))
+    if band is None:
+        band = n_sigma * float(np.std(values[last]))
+    inside = np.nonzero(np.abs(values - m) <= band)[0]
+    if len(inside) == 0:
+        return SteadyState(False, float("nan"), -1, m, float(band))
+    k = int(inside[0])
+    return SteadyState(True, float(times[k]), k, m, float(band))
+
+
+def time_statistics(times: np.ndarray, values: np.ndarray, start: float) -> TimeStatistics:
+    """Mean and (population) standard deviation of ``values`` for t >= start."""
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    sel = (times >= start - 1e-12) & np.isfinite(values)
+    if not np.any(sel):
+        return TimeStatistics(start, float("nan"), float("nan"), 0)
+    return TimeStatistics(start, float(np.mean(values[sel])), float(np.std(values[sel])), int(sel.sum()))
