@@ -8,7 +8,8 @@ int main(int argc, char **argv)
   app.name = "eunoe-particles";
   app.description = "soft-sphere DEM: packs and runs particle beds";
   app.declare_parameters = &eunoe::dem::DEMSolver::declare_parameters;
-  app.run = [](dealii::ParameterHandler &prm, const std::string &file) {
+  app.run = [](dealii::ParameterHandler &prm, const std::string &file)
+  {
     eunoe::dem::DEMSolver solver(MPI_COMM_WORLD);
     solver.parse_parameters(prm, file);
     solver.run();

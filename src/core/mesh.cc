@@ -113,9 +113,11 @@ std::vector<BoundarySurface> extract_boundary_surfaces(const dealii::Triangulati
     }
   }
   std::vector<double> all = local;
-  if (const auto *ptria = dynamic_cast<const dealii::parallel::TriangulationBase<3> *>(&tria))
+  if (const auto *ptria =
+          dynamic_cast<const dealii::parallel::TriangulationBase<3> *>(&tria))
   {
-    const auto gathered = dealii::Utilities::MPI::all_gather(ptria->get_communicator(), local);
+    const auto gathered =
+        dealii::Utilities::MPI::all_gather(ptria->get_communicator(), local);
     all.clear();
     for (const auto &g : gathered)
       all.insert(all.end(), g.begin(), g.end());

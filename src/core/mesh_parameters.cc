@@ -13,9 +13,10 @@ void MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
                     "dealii: a GridGenerator function (grid type, grid arguments); "
                     "gmsh: read the .msh file given by 'file name'");
   prm.declare_entry("file name", "none", Patterns::Anything(), "gmsh mesh file");
-  prm.declare_entry("grid type", "hyper_cube", Patterns::Anything(),
-                    "deal.II GridGenerator name: hyper_cube, hyper_rectangle, "
-                    "subdivided_hyper_rectangle, subdivided_cylinder, cylinder, hyper_ball");
+  prm.declare_entry(
+      "grid type", "hyper_cube", Patterns::Anything(),
+      "deal.II GridGenerator name: hyper_cube, hyper_rectangle, "
+      "subdivided_hyper_rectangle, subdivided_cylinder, cylinder, hyper_ball");
   prm.declare_entry("grid arguments", "-1 : 1 : false", Patterns::Anything(),
                     "arguments of the GridGenerator function, separated by ':' "
                     "(e.g. 33:0.05:0.55 for subdivided_cylinder: subdivisions, radius, "
@@ -31,7 +32,8 @@ void MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void MeshParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &file)
+void MeshParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                      const std::string &file)
 {
   prm.enter_subsection("mesh");
   type = prm.get("type");

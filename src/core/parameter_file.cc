@@ -51,5 +51,8 @@ void parse_parameter_string(dealii::ParameterHandler &prm, const std::string &te
   }
 }
 
-const std::string &current_parameter_file() { return last_file; }
+const std::string &current_parameter_file()
+{
+  return last_file;
+}
 } // namespace eunoe::core

@@ -9,9 +9,11 @@ void SimulationControlParameters::declare_parameters(dealii::ParameterHandler &p
   prm.enter_subsection("simulation control");
   prm.declare_entry("method", "bdf1", Patterns::Selection("steady|bdf1|bdf2"),
                     "time integration of the fluid");
-  prm.declare_entry("time step", "1e-5", Patterns::Double(0, Patterns::Double::max_double_value),
+  prm.declare_entry("time step", "1e-5",
+                    Patterns::Double(0, Patterns::Double::max_double_value),
                     "time step (s); must be > 0");
-  prm.declare_entry("time end", "1", Patterns::Double(0, Patterns::Double::max_double_value),
+  prm.declare_entry("time end", "1",
+                    Patterns::Double(0, Patterns::Double::max_double_value),
                     "end time (s)");
   prm.declare_entry("log frequency", "1000", Patterns::Integer(1),
                     "time steps between progress lines");

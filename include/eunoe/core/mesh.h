@@ -21,9 +21,9 @@ struct BoundarySurface
     cylinder ///< axis point, unit axis, radius; the domain is inside
   } kind = Kind::plane;
   unsigned int boundary_id = 0;
-  dealii::Point<3> point;       ///< on the plane / on the axis
-  dealii::Tensor<1, 3> normal;  ///< plane: outward unit normal; cylinder: unit axis
-  double radius = 0;            ///< cylinder radius
+  dealii::Point<3> point;              ///< on the plane / on the axis
+  dealii::Tensor<1, 3> normal;         ///< plane: outward unit normal; cylinder: unit axis
+  double radius = 0;                   ///< cylinder radius
   double axial_min = 0, axial_max = 0; ///< cylinder: extent along the axis from point
   /// plane: the boundary faces lying in it, each a convex polygon (its vertices in order).
   std::vector<std::vector<dealii::Point<3>>> faces;

@@ -9,10 +9,10 @@ namespace eunoe::core
 {
 struct MeshParameters
 {
-  std::string type = "dealii";  ///< dealii | gmsh
-  std::string grid_type;        ///< a deal.II GridGenerator name, e.g. subdivided_cylinder
-  std::string grid_arguments;   ///< its arguments, ':' separated (deal.II syntax)
-  std::string file_name;        ///< gmsh .msh file (type = gmsh)
+  std::string type = "dealii"; ///< dealii | gmsh
+  std::string grid_type;       ///< a deal.II GridGenerator name, e.g. subdivided_cylinder
+  std::string grid_arguments;  ///< its arguments, ':' separated (deal.II syntax)
+  std::string file_name;       ///< gmsh .msh file (type = gmsh)
   unsigned int initial_refinement = 0;
   bool expand_particle_wall_contact_search = false;
 

@@ -1,0 +1,28 @@
+#pragma once
+// Every parameter section eunoe-particles reads, declared and parsed together.
+
+#include <eunoe/core/mesh_parameters.h>
+#include <eunoe/core/simulation_control.h>
+#include <eunoe/dem/parameters/floating_wall_parameters.h>
+#include <eunoe/dem/parameters/insertion_parameters.h>
+#include <eunoe/dem/parameters/lagrangian_physical_properties.h>
+#include <eunoe/dem/parameters/model_parameters.h>
+
+namespace eunoe::dem
+{
+struct DEMParameters
+{
+  std::string parameter_file;
+  core::SimulationControlParameters simulation_control;
+  core::RestartParameters restart;
+  core::TimerParameters timer;
+  core::MeshParameters mesh;
+  ModelParameters model;
+  LagrangianPhysicalProperties physical_properties;
+  InsertionParameters insertion;
+  FloatingWallParameters floating_walls;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+};
+} // namespace eunoe::dem

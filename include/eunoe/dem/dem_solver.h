@@ -1,0 +1,104 @@
+#pragma once
+// eunoe-particles: the DEM solver. It owns the time loop (data flow of one step in
+// doc/ARCHITECTURE.md); the models (contact laws, integrator, insertion, walls) own the
+// physics. The coupling drives it step by step through setup() / advance().
+
+#include <eunoe/dem/contact/contact_force_model.h>
+#include <eunoe/dem/contact/neighbor_search.h>
+#include <eunoe/dem/dem_parameters.h>
+#include <eunoe/dem/insertion/insertion.h>
+#include <eunoe/dem/integration/integrator.h>
+#include <eunoe/dem/io/checkpoint.h>
+#include <eunoe/dem/io/particle_output.h>
+#include <eunoe/dem/parallel/slab_decomposition.h>
+#include <eunoe/dem/walls/wall_set.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+
+namespace eunoe::dem
+{
+class DEMSolver
+{
+public:
+  explicit DEMSolver(MPI_Comm comm);
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+  void set_parameters(const DEMParameters &p) { prm = p; }
+  const DEMParameters &parameters() const { return prm; }
+
+  /// Whole run: setup(), then steps to 'time end', with log, output and checkpoints.
+  void run();
+  /// Mesh, walls, models, start-up checks and summary; initial insertion or restart.
+  void setup();
+  /// Advances @p n_steps time steps (with the log, output and checkpoint schedule).
+  void advance(unsigned long n_steps);
+
+  /// Forces added to the owned particles at every step after the contact forces (the
+  /// coupling's fluid forces); null for none.
+  void set_external_forces(std::function<void(ParticleStorage &, double time)> f)
+  {
+    external_forces = std::move(f);
+  }
+
+  // State and global diagnostics (collective where they reduce over ranks).
+  const ParticleStorage &particles() const { return p; }
+  double time() const { return step_number * prm.simulation_control.time_step; }
+  unsigned long step() const { return step_number; }
+  unsigned long n_global_particles() const;
+  double kinetic_energy() const; ///< translational + rotational (J)
+  double translational_kinetic_energy() const;
+  double mean_position(unsigned int axis) const;
+  unsigned long lost_particles() const { return lost; }
+  double rayleigh_time_step() const;
+  unsigned long rebuilds() const { return n_rebuilds; }
+  /// Writes a checkpoint now (after a rebuild, see checkpoint.h).
+  void checkpoint();
+
+private:
+  MPI_Comm comm;
+  unsigned int rank = 0;
+  DEMParameters prm;
+  std::unique_ptr<dealii::parallel::distributed::Triangulation<3>> tria;
+  std::vector<core::BoundarySurface> surfaces;
+  WallSet walls;
+  ContactPropertyTable properties;
+  std::unique_ptr<ContactForceModel> contact_model;
+  std::unique_ptr<Integrator> integrator;
+  std::unique_ptr<Insertion> insertion;
+  SlabDecomposition decomposition;
+  NeighborSearch search;
+  ParticleOutput output;
+  ParticleStorage p;
+  PairList pairs;
+  WallContactList wall_contacts;
+  RecordTable records;
+
+  unsigned long step_number = 0;
+  std::int64_t next_id = 0;
+  std::vector<unsigned long> inserted;
+  unsigned long lost = 0;
+  double skin = 0, reach = 0;
+  bool need_rebuild = true, rebalance_due = false;
+  unsigned long n_rebuilds = 0;
+  double contacts = 0;
+  unsigned long n_wall_contacts = 0;
+  std::function<void(ParticleStorage &, double)> external_forces;
+  std::chrono::steady_clock::time_point log_clock;
+  unsigned long log_step = 0;
+  double log_particle_steps = 0;
+
+  void insert_particles();
+  void rebuild();
+  void compute_forces(double history_dt);
+  bool displacement_exceeds_half_skin() const;
+  void schedule_load_balancing();
+  void print_summary() const;
+  void log_progress();
+  void restart_from(const std::string &file);
+};
+} // namespace eunoe::dem

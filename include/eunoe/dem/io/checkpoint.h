@@ -1,0 +1,44 @@
+#pragma once
+// DEM checkpoints (subsection restart; read by the coupling through 'read dem' /
+// 'dem file name'). Rank 0 gathers every particle with its contact history and writes
+// one binary file atomically (core::write_file_atomically): a crash while writing leaves
+// the previous checkpoint usable. A checkpoint is written right after a neighbour-list
+// rebuild, so that the restarted run, which begins with a rebuild, continues bit for bit
+// as the uninterrupted one.
+
+#include <eunoe/dem/contact/contact_lists.h>
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace eunoe::dem
+{
+struct CheckpointHeader
+{
+  unsigned long step = 0;
+  double time = 0;
+  std::int64_t next_id = 0;
+  std::vector<unsigned long> inserted; ///< per particle type
+  std::vector<double> cuts;            ///< the slab cuts when written
+  unsigned long lost = 0;              ///< particles removed so far
+  std::vector<std::pair<double, std::string>> output_entries; ///< the .pvd so far
+};
+
+/// The checkpoint file of a prefix: <output path><filename>.checkpoint
+std::string checkpoint_file_name(const std::string &output_path, const std::string &prefix);
+
+void write_checkpoint(MPI_Comm comm, const std::string &file,
+                      const CheckpointHeader &header, const ParticleStorage &p,
+                      const RecordTable &records);
+
+/// Reads @p file; appends to @p p (and @p records) the particles for which @p keep(x)
+/// is true. Throws std::runtime_error naming the file if it is missing or corrupt.
+CheckpointHeader read_checkpoint(const std::string &file, ParticleStorage &p,
+                                 RecordTable &records,
+                                 const std::function<bool(const Vec3 &)> &keep);
+} // namespace eunoe::dem

@@ -1,0 +1,20 @@
+#pragma once
+// A particle with its contact records as a flat run of doubles: the unit of migration
+// between ranks and of the checkpoint file. Layout: id, type, x, v, omega, force, torque,
+// radius, mass, number of records, then (partner, overlap x, y, z) per record.
+
+#include <eunoe/dem/contact/contact_lists.h>
+
+#include <vector>
+
+namespace eunoe::dem
+{
+constexpr unsigned int packed_fixed_size = 20;
+
+void pack_particle(const ParticleStorage &p, const RecordTable &records, unsigned int k,
+                   std::vector<double> &out);
+
+/// Appends the particle starting at @p q to @p p (as its last entry) and its records to
+/// @p records; returns the number of doubles read.
+std::size_t unpack_particle(const double *q, ParticleStorage &p, RecordTable &records);
+} // namespace eunoe::dem

@@ -1,0 +1,42 @@
+#pragma once
+// The particles of one rank as structure-of-arrays: the owned particles first
+// [0, n_owned), then the ghost copies of neighbouring ranks' particles [n_owned, size()).
+// Every per-particle array has size() entries; forces on ghosts are computed and
+// discarded (their owner computes its own), which keeps the pair loop branch-free.
+
+#include <eunoe/dem/particles/vec3.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace eunoe::dem
+{
+/// Tangential history of one contact, kept with a particle between neighbour-list
+/// rebuilds: the partner's global id (walls: -1 - wall index) and the tangential overlap
+/// of the pair oriented from the lower id to the higher one (walls: of the particle).
+struct ContactRecord
+{
+  std::int64_t partner;
+  Vec3 overlap;
+};
+
+struct ParticleStorage
+{
+  std::vector<Vec3> x, v, omega, force, torque;
+  std::vector<Vec3> x_at_build; ///< positions at the last neighbour-list build
+  std::vector<double> radius, mass, inv_mass, inv_inertia;
+  std::vector<std::int64_t> id;
+  std::vector<std::int32_t> type;
+  unsigned int n_owned = 0;
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+  /// Appends one particle (as the last entry) with zero force.
+  void push_back(std::int64_t id, int type, const Vec3 &x, const Vec3 &v, const Vec3 &omega,
+                 double radius, double density);
+  /// Reorders all arrays so that new index k holds old index perm[k] (size n <= size()).
+  void permute(const std::vector<unsigned int> &perm);
+  /// Drops the ghosts.
+  void truncate_to_owned() { resize(n_owned); }
+};
+} // namespace eunoe::dem

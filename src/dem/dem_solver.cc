@@ -1,0 +1,438 @@
+#include <eunoe/core/atomic_file.h>
+#include <eunoe/core/input_error.h>
+#include <eunoe/core/mesh.h>
+#include <eunoe/dem/dem_solver.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace eunoe::dem
+{
+DEMSolver::DEMSolver(MPI_Comm c) : comm(c)
+{
+  rank = dealii::Utilities::MPI::this_mpi_process(comm);
+}
+
+void DEMSolver::declare_parameters(dealii::ParameterHandler &h)
+{
+  DEMParameters::declare_parameters(h);
+}
+
+void DEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::string &file)
+{
+  prm.parse_parameters(h, file);
+}
+
+double DEMSolver::rayleigh_time_step() const
+{
+  // Thesis Eq. 2.63-2.64: dt_R = pi R sqrt(rho_p / G) / (0.1631 nu + 0.8766).
+  double dt = 1e300;
+  for (const auto &t : prm.physical_properties.types)
+  {
+    const double nu = t.material.poisson_ratio;
+    const double G = t.material.young_modulus / (2 * (1 + nu));
+    const double R = 0.5 * t.min_diameter();
+    dt = std::min(dt, M_PI * R * std::sqrt(t.density / G) / (0.1631 * nu + 0.8766));
+  }
+  return dt;
+}
+
+void DEMSolver::setup()
+{
+  const auto &file = prm.parameter_file;
+  const double dt = prm.simulation_control.time_step;
+  // Checks first: nothing is written for a case that cannot run.
+  const double ratio = dt / rayleigh_time_step();
+  if (ratio > 1.0)
+    core::throw_input_error(file, "simulation control/time step",
+                            "the time step is " + std::to_string(100 * ratio) +
+                                " % of the Rayleigh time step " +
+                                std::to_string(rayleigh_time_step()) + " s",
+                            "at most 100 % (20 % or less recommended)");
+  if (prm.restart.restart)
+  {
+    const std::string ck =
+        checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename);
+    if (!std::filesystem::exists(ck))
+      core::throw_input_error(file, "restart/filename",
+                              "no checkpoint '" + ck + "' to restart from",
+                              "the prefix of an existing checkpoint in the output path");
+  }
+
+  tria = std::make_unique<dealii::parallel::distributed::Triangulation<3>>(comm);
+  core::create_triangulation(*tria, prm.mesh, file);
+  surfaces = core::extract_boundary_surfaces(*tria, prm.mesh);
+  walls = WallSet(surfaces, prm.floating_walls.walls);
+
+  properties = ContactPropertyTable(prm.physical_properties);
+  contact_model = create_contact_force_model(prm.model.particle_particle_method,
+                                             prm.model.particle_wall_method,
+                                             prm.model.rolling_resistance_method);
+  integrator = create_integrator(prm.model.integration_method);
+  insertion = create_insertion(prm.insertion, prm.physical_properties, file);
+  inserted.assign(prm.physical_properties.types.size(), 0);
+
+  const double d_max = prm.physical_properties.max_diameter();
+  skin = (prm.model.contact_detection.neighborhood_threshold - 1.0) * d_max;
+  reach = d_max + skin;
+
+  // Slabs along the longest extent of the mesh.
+  const auto box = dealii::GridTools::compute_bounding_box(*tria);
+  double lo[3], hi[3];
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lo[d] = box.lower_bound(d);
+    hi[d] = box.upper_bound(d);
+  }
+  lo[0] = dealii::Utilities::MPI::min(lo[0], comm);
+  unsigned int axis = 0;
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    lo[d] = dealii::Utilities::MPI::min(lo[d], comm);
+    hi[d] = dealii::Utilities::MPI::max(hi[d], comm);
+    if (hi[d] - lo[d] > hi[axis] - lo[axis])
+      axis = d;
+  }
+  decomposition = SlabDecomposition(comm, axis, lo[axis], hi[axis], reach);
+
+  output = ParticleOutput(comm, prm.simulation_control.output_path,
+                          prm.simulation_control.output_name);
+  if (rank == 0)
+    core::create_directories(prm.simulation_control.output_path);
+
+  print_summary();
+  if (rank == 0 && ratio > 0.2)
+    std::cout << "WARNING: the time step is " << std::setprecision(3) << 100 * ratio
+              << " % of the Rayleigh time step (above 20 %: contacts may be inaccurate)\n";
+
+  if (prm.restart.restart)
+  {
+    restart_from(
+        checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename));
+  }
+  else
+  {
+    if (insertion->is_insertion_step(0))
+      insert_particles();
+    rebalance_due = true;
+    rebuild();
+    compute_forces(0.0); // forces of the initial state; histories start at zero
+    if (prm.simulation_control.output_boundaries)
+      output.write_boundary(surfaces);
+    if (prm.simulation_control.output_frequency > 0)
+      output.write(p, time());
+  }
+  log_clock = std::chrono::steady_clock::now();
+  log_step = step_number;
+  log_particle_steps = 0;
+}
+
+void DEMSolver::print_summary() const
+{
+  if (rank != 0)
+    return;
+  const auto &sc = prm.simulation_control;
+  const double dt = sc.time_step;
+  std::ostringstream os;
+  os << "eunoe-particles: " << prm.parameter_file << "\n"
+     << "  MPI ranks            " << dealii::Utilities::MPI::n_mpi_processes(comm)
+     << " (slabs along axis "
+     << "xyz"[decomposition.axis()] << ")\n"
+     << "  mesh                 " << prm.mesh.grid_type << " " << prm.mesh.grid_arguments
+     << ", refinement " << prm.mesh.initial_refinement << ", "
+     << tria->n_global_active_cells() << " cells\n"
+     << "  particles to insert  " << prm.physical_properties.total_number() << " in "
+     << prm.physical_properties.types.size() << " type(s)\n"
+     << "  time step            " << dt << " s = " << std::setprecision(3)
+     << 100 * dt / rayleigh_time_step() << " % of the Rayleigh time step "
+     << rayleigh_time_step() << " s\n"
+     << "  time end             " << sc.time_end << " s ("
+     << static_cast<unsigned long>(std::llround(sc.time_end / dt)) << " steps)\n"
+     << "  contact model        " << contact_model->description() << "\n"
+     << "  integrator           " << integrator->name() << "\n"
+     << "  contact search       " << prm.model.contact_detection.method << ", skin " << skin
+     << " m (neighborhood threshold " << prm.model.contact_detection.neighborhood_threshold
+     << ")\n"
+     << "  " << insertion->describe() << "\n"
+     << "Walls:\n"
+     << walls.describe() << properties.describe();
+  std::cout << os.str() << std::flush;
+}
+
+void DEMSolver::insert_particles()
+{
+  const auto batch = insertion->generate(step_number, inserted);
+  for (const auto &np : batch)
+  {
+    const std::int64_t id = next_id++;
+    if (decomposition.owner(np.x) != decomposition.rank())
+      continue;
+    // Keep the owned block contiguous: drop ghosts first (rebuild follows).
+    p.truncate_to_owned();
+    p.push_back(id, np.type, np.x, np.v, np.omega, 0.5 * np.diameter,
+                prm.physical_properties.types[np.type].density);
+    p.n_owned = p.size();
+    records.offset.push_back(records.rec.size());
+  }
+  need_rebuild = true;
+}
+
+bool DEMSolver::displacement_exceeds_half_skin() const
+{
+  const double lim2 = 0.25 * skin * skin;
+  int local = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    if (norm2(p.x[k] - p.x_at_build[k]) > lim2)
+    {
+      local = 1;
+      break;
+    }
+  int global = local;
+  if (decomposition.n_ranks() > 1)
+    MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, comm);
+  return global != 0;
+}
+
+void DEMSolver::rebuild()
+{
+  // 1. Histories of the current lists into per-particle records.
+  if (!pairs.a.empty() || !wall_contacts.particle.empty())
+    records = NeighborSearch::collect_records(p, pairs, wall_contacts);
+  p.truncate_to_owned();
+  // 2. Remove the particles that have left the domain.
+  {
+    std::vector<unsigned int> keep;
+    keep.reserve(p.n_owned);
+    for (unsigned int k = 0; k < p.n_owned; ++k)
+      if (!walls.is_outside(p.x[k]))
+        keep.push_back(k);
+    const unsigned long removed = p.n_owned - keep.size();
+    if (removed > 0)
+    {
+      records = records.select(keep);
+      p.permute(keep);
+      p.n_owned = keep.size();
+    }
+    lost += dealii::Utilities::MPI::sum(removed, comm);
+  }
+  // 3. Load balancing, migration to the owners.
+  if (rebalance_due)
+  {
+    decomposition.rebalance(p);
+    rebalance_due = false;
+  }
+  decomposition.migrate(p, records);
+  // 4. Sort by cell for locality, 5. ghosts, 6. lists.
+  const auto perm = search.spatial_order(p, reach);
+  p.permute(perm);
+  records = records.select(perm);
+  decomposition.build_ghosts(p, reach);
+  search.build_pairs(p, skin, records, pairs);
+  search.build_walls(p, skin, walls, records, wall_contacts);
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    p.x_at_build[k] = p.x[k];
+  need_rebuild = false;
+  ++n_rebuilds;
+}
+
+void DEMSolver::compute_forces(double history_dt)
+{
+  const auto &g = prm.physical_properties.gravity;
+  const Vec3 grav = {g[0], g[1], g[2]};
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+  {
+    p.force[k] = p.mass[k] * grav;
+    p.torque[k] = Vec3();
+  }
+  for (std::size_t k = p.n_owned; k < p.size(); ++k)
+  {
+    p.force[k] = Vec3();
+    p.torque[k] = Vec3();
+  }
+  contacts = contact_model->add_pair_forces(p, pairs, properties, history_dt);
+  n_wall_contacts =
+      contact_model->add_wall_forces(p, wall_contacts, walls, properties, history_dt);
+  if (external_forces)
+    external_forces(p, time());
+}
+
+void DEMSolver::schedule_load_balancing()
+{
+  const auto &lb = prm.model.load_balancing;
+  if (decomposition.n_ranks() == 1 || lb.method == "none")
+    return;
+  if ((lb.method == "once" && step_number == lb.step) ||
+      (lb.method == "frequent" && step_number % lb.frequency == 0) ||
+      (lb.method == "dynamic" && step_number % lb.dynamic_check_frequency == 0 &&
+       decomposition.imbalance(p.n_owned) > lb.threshold))
+  {
+    rebalance_due = true;
+    need_rebuild = true;
+  }
+}
+
+void DEMSolver::advance(unsigned long n_steps)
+{
+  const auto &sc = prm.simulation_control;
+  const double dt = sc.time_step;
+  const bool constant_search = prm.model.contact_detection.method == "constant";
+  const unsigned int search_freq = prm.model.contact_detection.frequency;
+  for (unsigned long s = 0; s < n_steps; ++s)
+  {
+    integrator->before_forces(p, dt);
+    if (!need_rebuild)
+      need_rebuild = constant_search ? step_number % search_freq == 0
+                                     : displacement_exceeds_half_skin();
+    if (need_rebuild)
+      rebuild();
+    else
+      decomposition.update_ghosts(p);
+    compute_forces(dt);
+    integrator->after_forces(p, dt);
+    ++step_number;
+    log_particle_steps += p.n_owned;
+    walls.update_activity(time());
+    if (!insertion->finished(inserted) && insertion->is_insertion_step(step_number))
+      insert_particles();
+    schedule_load_balancing();
+    if (step_number % sc.log_frequency == 0)
+      log_progress();
+    if (sc.output_frequency > 0 && step_number % sc.output_frequency == 0)
+      output.write(p, time());
+    if (prm.restart.checkpoint && step_number % prm.restart.frequency == 0)
+      checkpoint();
+  }
+}
+
+void DEMSolver::run()
+{
+  setup();
+  const double dt = prm.simulation_control.time_step;
+  const auto end_step =
+      static_cast<unsigned long>(std::llround(prm.simulation_control.time_end / dt));
+  if (end_step > step_number)
+    advance(end_step - step_number);
+  if (rank == 0)
+    std::cout << "Finished at t = " << time() << " s: " << n_global_particles()
+              << " particles, " << lost << " removed (left the domain), " << n_rebuilds
+              << " neighbour-list rebuilds\n";
+  else
+    n_global_particles();
+}
+
+void DEMSolver::log_progress()
+{
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - log_clock).count();
+  const double ps = dealii::Utilities::MPI::sum(log_particle_steps, comm);
+  const double steps = step_number - log_step;
+  const unsigned long n = n_global_particles();
+  const double c = dealii::Utilities::MPI::sum(contacts, comm);
+  const unsigned long wc = dealii::Utilities::MPI::sum(n_wall_contacts, comm);
+  const double dt = prm.simulation_control.time_step;
+  const double remaining = std::max(0.0, prm.simulation_control.time_end - time()) / dt;
+  const double eta = steps > 0 ? remaining * wall / steps : 0.0;
+  if (rank == 0)
+  {
+    std::ostringstream os;
+    os << "t = " << std::setprecision(6) << time() << " s  step " << step_number
+       << "  particles " << n << "  contacts " << std::llround(c) << " (+" << wc
+       << " wall)  " << std::setprecision(3) << (wall > 0 ? ps / wall : 0.0)
+       << " particle-steps/s  ETA " << std::setprecision(3) << eta << " s";
+    if (lost > 0)
+      os << "  removed " << lost;
+    std::cout << os.str() << std::endl;
+  }
+  log_clock = now;
+  log_step = step_number;
+  log_particle_steps = 0;
+}
+
+void DEMSolver::checkpoint()
+{
+  rebuild();
+  CheckpointHeader h;
+  h.step = step_number;
+  h.time = time();
+  h.next_id = next_id;
+  h.inserted = inserted;
+  h.cuts = decomposition.cuts();
+  h.lost = lost;
+  h.output_entries = output.entries();
+  records = NeighborSearch::collect_records(p, pairs, wall_contacts);
+  write_checkpoint(
+      comm, checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename),
+      h, p, records);
+}
+
+void DEMSolver::restart_from(const std::string &file)
+{
+  p = ParticleStorage();
+  records = RecordTable();
+  // Read with the saved cuts when the rank count is the same, so that every rank gets
+  // back exactly its particles in their order; otherwise rebalance afterwards.
+  CheckpointHeader h;
+  {
+    ParticleStorage probe;
+    RecordTable probe_rec;
+    h = read_checkpoint(file, probe, probe_rec, [](const Vec3 &) { return false; });
+  }
+  const bool same_ranks = h.cuts.size() == decomposition.n_ranks() + 1;
+  if (same_ranks)
+    decomposition.set_cuts(h.cuts);
+  read_checkpoint(file, p, records,
+                  [&](const Vec3 &x)
+                  { return decomposition.owner(x) == decomposition.rank(); });
+  step_number = h.step;
+  next_id = h.next_id;
+  inserted = h.inserted;
+  inserted.resize(prm.physical_properties.types.size(), 0);
+  lost = h.lost;
+  output.set_entries(h.output_entries);
+  walls.update_activity(time());
+  pairs.clear();
+  wall_contacts.clear();
+  rebalance_due = !same_ranks;
+  rebuild();
+  if (rank == 0)
+    std::cout << "Restarted from " << file << " at t = " << time() << " s (step "
+              << step_number << ")\n";
+}
+
+unsigned long DEMSolver::n_global_particles() const
+{
+  return dealii::Utilities::MPI::sum(static_cast<unsigned long>(p.n_owned), comm);
+}
+
+double DEMSolver::translational_kinetic_energy() const
+{
+  double e = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    e += 0.5 * p.mass[k] * norm2(p.v[k]);
+  return dealii::Utilities::MPI::sum(e, comm);
+}
+
+double DEMSolver::kinetic_energy() const
+{
+  double e = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    e += 0.5 * p.mass[k] * norm2(p.v[k]) + 0.5 / p.inv_inertia[k] * norm2(p.omega[k]);
+  return dealii::Utilities::MPI::sum(e, comm);
+}
+
+double DEMSolver::mean_position(unsigned int axis) const
+{
+  double s = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    s += p.x[k][axis];
+  const double n = n_global_particles();
+  return n > 0 ? dealii::Utilities::MPI::sum(s, comm) / n : 0.0;
+}
+} // namespace eunoe::dem
