@@ -1,0 +1,32 @@
+#pragma once
+// subsection linear solver (Lethe names, thesis Appendix B.2): GMRES (Trilinos) with ILU
+// or AMG preconditioning, or a direct solve (Amesos KLU) for small problems.
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace eunoe::fluid
+{
+struct LinearSolverParameters
+{
+  std::string method = "gmres";       ///< gmres | direct
+  std::string preconditioner = "ilu"; ///< ilu | amg
+  unsigned int max_iterations = 1000;
+  unsigned int max_krylov_vectors = 200;
+  double relative_residual = 1e-3;
+  double minimum_residual = 1e-12;
+  unsigned int ilu_fill = 0;
+  double ilu_absolute_tolerance = 1e-12;
+  double ilu_relative_tolerance = 1.0;
+  double amg_aggregation_threshold = 1e-14;
+  unsigned int amg_n_cycles = 1;
+  bool amg_w_cycles = false;
+  unsigned int amg_smoother_sweeps = 2;
+  unsigned int amg_smoother_overlap = 1;
+  bool verbose = false;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+};
+} // namespace eunoe::fluid

@@ -1,0 +1,168 @@
+#pragma once
+// FluidDynamicsVANS: the stabilised Qk-Qk solver of the incompressible Navier-Stokes and
+// Volume-Averaged Navier-Stokes equations (thesis 2.1.3, 2.2.4.4, 6.3.2; MODELS.md),
+// unknowns u (m/s) and the kinematic pressure p (m^2/s^2), on a
+// parallel::distributed::Triangulation. Weak forms and solvers: doc/fluid.md.
+//
+// Use by itself (eunoe-fluid):  setup(); run();
+// Use by the coupling (CFD-DEM), which drives the time loop step by step:
+//   setup();                                  // mesh, dofs, initial condition, eps(t0)
+//   loop:
+//     set_void_fraction(eps);                 // eps at t_{n+1} on
+//     void_fraction_dof_handler() set_particle_fluid_force(f, beta);      // F_pf/V = beta
+//     u - f on the same Q_k space:
+//                                             //   beta (kg/m^3/s) implicit, f (N/m^3)
+//                                             explicit
+//     advance();                              // one BDF step (or the steady solve)
+//     evaluate(cell, unit_points, ...)        // u, grad p, curl u at particle positions
+//     if (output due) output_results();
+// The force and eps vectors are distributed vectors on void_fraction_dof_handler()
+// (scalar FE_Q(k), k the velocity order) and force_dof_handler() (FESystem of dim FE_Q(k));
+// create them with locally_owned_dofs() of those handlers (no ghosts needed).
+
+#include <eunoe/fluid/parameters/fluid_parameters.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace eunoe::fluid
+{
+template <int dim>
+class FluidDynamicsVANS
+{
+public:
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+  FluidDynamicsVANS(MPI_Comm comm, const FluidParameters &parameters);
+  ~FluidDynamicsVANS();
+
+  /// Programmatic replacements of the parameter-file functions (tests, coupling); call
+  /// before setup(). Components: source dim+1 (momentum per unit mass; mass source),
+  /// void fraction 1, beta 1 (kg/m^3/s), initial condition dim+1 (u, p kinematic),
+  /// boundary velocity dim (for a bc of type function).
+  void set_source_function(std::shared_ptr<dealii::Function<dim>> f);
+  void set_void_fraction_function(std::shared_ptr<dealii::Function<dim>> f);
+  void set_momentum_exchange_function(std::shared_ptr<dealii::Function<dim>> f);
+  void set_initial_condition_function(std::shared_ptr<dealii::Function<dim>> f);
+  void set_boundary_velocity_function(unsigned int boundary_id,
+                                      std::shared_ptr<dealii::Function<dim>> f);
+
+  /// Creates the mesh, the finite element spaces, constraints and matrices, and sets the
+  /// initial condition. Bad boundary ids become an InputError.
+  void setup();
+  /// The whole time loop (or the steady solve) with output, as eunoe-fluid runs it.
+  void run();
+  /// One time step from time() to time() + dt (or the steady solve). Returns the number
+  /// of Newton iterations.
+  unsigned int advance();
+  /// Writes .pvtu/.pvd and the axial pressure table at the present time.
+  void output_results();
+
+  // --- coupling interface -------------------------------------------------------------
+  const dealii::DoFHandler<dim> &void_fraction_dof_handler() const { return eps_dof_; }
+  const dealii::DoFHandler<dim> &force_dof_handler() const { return force_dof_; }
+  /// eps at the next time level; it is used until the next call and replaces the
+  /// void fraction function from then on.
+  void set_void_fraction(const VectorType &eps);
+  /// F_pf / V = beta u - force (per unit volume, dynamic units); beta may be null (0).
+  void set_particle_fluid_force(const VectorType &force, const VectorType *beta);
+  /// Velocity, pressure gradient (Pa/m) and vorticity at @p unit_points of a locally
+  /// owned @p cell (of the triangulation). In 2D the vorticity is (0, 0)-padded: its
+  /// scalar value is in component 0.
+  void evaluate(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
+                const std::vector<dealii::Point<dim>> &unit_points,
+                std::vector<dealii::Tensor<1, dim>> &velocity,
+                std::vector<dealii::Tensor<1, dim>> &pressure_gradient,
+                std::vector<dealii::Tensor<1, dim>> &vorticity) const;
+
+  // --- state and diagnostics -------------------------------------------------------------
+  double time() const { return time_; }
+  unsigned int step_number() const { return step_; }
+  const dealii::DoFHandler<dim> &dof_handler() const { return dof_handler_; }
+  const dealii::Mapping<dim> &mapping() const { return *mapping_; }
+  const dealii::parallel::distributed::Triangulation<dim> &triangulation() const
+  {
+    return triangulation_;
+  }
+  /// Ghosted solution: components u (0..dim-1), p kinematic (dim).
+  const VectorType &solution() const { return present_solution_; }
+  /// Ghosted void fraction at the present time level.
+  const VectorType &void_fraction() const { return eps_[0]; }
+  /// L2 errors of velocity and of pressure (both pressures with their mean removed)
+  /// against @p exact (dim+1 components, kinematic pressure) at the present time.
+  std::pair<double, double> compute_l2_errors(const dealii::Function<dim> &exact) const;
+  /// int 1/2 |u|^2 dx (m^5/s^2: per unit density).
+  double kinetic_energy() const;
+  /// The axial pressure profile (Pa) at the present time.
+  std::vector<std::pair<double, double>> axial_pressure() const;
+  unsigned int last_newton_iterations() const { return last_newton_; }
+  unsigned int last_linear_iterations() const { return last_linear_; }
+  double last_residual() const { return last_residual_; }
+  dealii::types::global_dof_index n_dofs() const { return dof_handler_.n_dofs(); }
+
+private:
+  void make_grid();
+  void setup_dofs();
+  void make_constraints(dealii::AffineConstraints<double> &constraints, double t,
+                        bool homogeneous) const;
+  void interpolate_void_fraction(double t);
+  void assemble(bool assemble_matrix);
+  unsigned int solve_linear(bool new_matrix);
+  unsigned int solve_nonlinear();
+
+  MPI_Comm comm_;
+  FluidParameters prm_;
+  dealii::ConditionalOStream pcout_;
+  dealii::parallel::distributed::Triangulation<dim> triangulation_;
+  std::unique_ptr<dealii::MappingQ<dim>> mapping_;
+  std::unique_ptr<dealii::FESystem<dim>> fe_;
+  std::unique_ptr<dealii::FiniteElement<dim>> eps_fe_;
+  std::unique_ptr<dealii::FESystem<dim>> force_fe_;
+  dealii::DoFHandler<dim> dof_handler_, eps_dof_, force_dof_;
+  dealii::IndexSet owned_, relevant_, eps_owned_, eps_relevant_, force_owned_,
+      force_relevant_;
+  dealii::AffineConstraints<double> nonzero_constraints_, zero_constraints_;
+
+  dealii::TrilinosWrappers::SparseMatrix system_matrix_;
+  std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> preconditioner_;
+  VectorType present_solution_;           // ghosted, the Newton iterate
+  std::vector<VectorType> old_solutions_; // ghosted, u_n, u_{n-1}
+  VectorType newton_update_, system_rhs_; // owned
+  std::vector<VectorType> eps_;           // ghosted: eps_{n+1}, eps_n, eps_{n-1}
+  VectorType force_, beta_;               // ghosted coupling fields
+  VectorType eps_next_;                   // ghosted, given by set_void_fraction
+  bool eps_pending_ = false;
+  bool eps_external_ = false; // eps comes from set_void_fraction(), not the function
+  bool matrix_valid_ = false;
+  bool have_force_ = false, have_beta_ = false;
+
+  std::shared_ptr<dealii::Function<dim>> source_, eps_function_, beta_function_,
+      initial_function_;
+  std::map<unsigned int, std::shared_ptr<dealii::Function<dim>>> boundary_functions_;
+  std::vector<dealii::types::boundary_id> slip_ids_;
+  std::vector<std::pair<double, std::string>> pvd_records_;
+
+  double time_ = 0, dt_ = 0, dt_old_ = 0;
+  unsigned int step_ = 0;
+  unsigned int bdf_order_ = 1; // the order used in the current step (BDF2 starts as BDF1)
+  unsigned int last_newton_ = 0, last_linear_ = 0;
+  double last_residual_ = 0;
+  bool natural_boundary_ = false;
+  mutable dealii::TimerOutput timer_;
+};
+} // namespace eunoe::fluid

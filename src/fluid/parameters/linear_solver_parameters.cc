@@ -1,0 +1,60 @@
+#include <eunoe/core/input_error.h>
+#include <eunoe/fluid/parameters/linear_solver_parameters.h>
+
+namespace eunoe::fluid
+{
+void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  using namespace dealii;
+  prm.enter_subsection("linear solver");
+  prm.declare_entry("method", "gmres", Patterns::Selection("gmres|direct"),
+                    "gmres (Trilinos) or direct (Amesos KLU, small problems)");
+  prm.declare_entry("preconditioner", "ilu", Patterns::Selection("ilu|amg"),
+                    "preconditioner of gmres");
+  prm.declare_entry("max iters", "1000", Patterns::Integer(1), "GMRES iterations");
+  prm.declare_entry("max krylov vectors", "200", Patterns::Integer(1), "GMRES restart");
+  prm.declare_entry("relative residual", "1e-3", Patterns::Double(0),
+                    "stop when the residual fell by this factor...");
+  prm.declare_entry("minimum residual", "1e-12", Patterns::Double(0),
+                    "...or is below this");
+  prm.declare_entry("ilu preconditioner fill", "0", Patterns::Integer(0), "ILU(k) fill");
+  prm.declare_entry("ilu preconditioner absolute tolerance", "1e-12", Patterns::Double(0),
+                    "added to the diagonal before factorising");
+  prm.declare_entry("ilu preconditioner relative tolerance", "1.00", Patterns::Double(0),
+                    "diagonal scaling before factorising");
+  prm.declare_entry("amg aggregation threshold", "1e-14", Patterns::Double(0),
+                    "ML aggregation threshold");
+  prm.declare_entry("amg n cycles", "1", Patterns::Integer(1),
+                    "AMG cycles per application");
+  prm.declare_entry("amg w cycles", "false", Patterns::Bool(), "W instead of V cycles");
+  prm.declare_entry("amg smoother sweeps", "2", Patterns::Integer(1),
+                    "ILU smoother sweeps");
+  prm.declare_entry("amg smoother overlap", "1", Patterns::Integer(0),
+                    "overlap of the smoother between ranks");
+  prm.declare_entry("verbosity", "quiet", Patterns::Selection("quiet|verbose"),
+                    "verbose prints the GMRES iterations of each solve");
+  prm.leave_subsection();
+}
+
+void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                              const std::string &)
+{
+  prm.enter_subsection("linear solver");
+  method = prm.get("method");
+  preconditioner = prm.get("preconditioner");
+  max_iterations = prm.get_integer("max iters");
+  max_krylov_vectors = prm.get_integer("max krylov vectors");
+  relative_residual = prm.get_double("relative residual");
+  minimum_residual = prm.get_double("minimum residual");
+  ilu_fill = prm.get_integer("ilu preconditioner fill");
+  ilu_absolute_tolerance = prm.get_double("ilu preconditioner absolute tolerance");
+  ilu_relative_tolerance = prm.get_double("ilu preconditioner relative tolerance");
+  amg_aggregation_threshold = prm.get_double("amg aggregation threshold");
+  amg_n_cycles = prm.get_integer("amg n cycles");
+  amg_w_cycles = prm.get_bool("amg w cycles");
+  amg_smoother_sweeps = prm.get_integer("amg smoother sweeps");
+  amg_smoother_overlap = prm.get_integer("amg smoother overlap");
+  verbose = prm.get("verbosity") == "verbose";
+  prm.leave_subsection();
+}
+} // namespace eunoe::fluid

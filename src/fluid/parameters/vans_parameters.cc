@@ -1,0 +1,25 @@
+#include <eunoe/fluid/parameters/vans_parameters.h>
+
+namespace eunoe::fluid
+{
+void VANSParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  using namespace dealii;
+  prm.enter_subsection("cfd-dem");
+  prm.declare_entry("vans model", "modelA", Patterns::Selection("modelA|modelB"),
+                    "modelA: -eps grad p + div(eps tau); modelB: -grad p + div tau");
+  prm.declare_entry("grad div", "false", Patterns::Bool(), "grad-div stabilisation");
+  prm.declare_entry("void fraction time derivative", "true", Patterns::Bool(),
+                    "keep d eps/dt in the continuity equation");
+  prm.leave_subsection();
+}
+
+void VANSParameters::parse_parameters(dealii::ParameterHandler &prm)
+{
+  prm.enter_subsection("cfd-dem");
+  model = prm.get("vans model") == "modelA" ? VANSModel::model_a : VANSModel::model_b;
+  grad_div = prm.get_bool("grad div");
+  void_fraction_time_derivative = prm.get_bool("void fraction time derivative");
+  prm.leave_subsection();
+}
+} // namespace eunoe::fluid

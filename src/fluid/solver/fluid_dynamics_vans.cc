@@ -1,0 +1,936 @@
+#include <eunoe/core/input_error.h>
+#include <eunoe/core/mesh.h>
+#include <eunoe/fluid/postprocessing/axial_pressure.h>
+#include <eunoe/fluid/postprocessing/flow_postprocessor.h>
+#include <eunoe/fluid/solver/bdf_coefficients.h>
+#include <eunoe/fluid/solver/fluid_dynamics_vans.h>
+#include <eunoe/fluid/solver/stabilization.h>
+#include <eunoe/fluid/void_fraction/axial_profile_function.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace eunoe::fluid
+{
+using namespace dealii;
+
+namespace
+{
+/// A dim-component velocity function seen as the dim+1 components (u, p) of the system.
+template <int dim>
+class VelocityAsSystemFunction : public Function<dim>
+{
+public:
+  explicit VelocityAsSystemFunction(std::shared_ptr<Function<dim>> f)
+      : Function<dim>(dim + 1), f_(std::move(f))
+  {
+  }
+  double value(const Point<dim> &p, const unsigned int c) const override
+  {
+    return c < dim ? f_->value(p, c) : 0.;
+  }
+  void set_time(const double t) override
+  {
+    Function<dim>::set_time(t);
+    f_->set_time(t);
+  }
+
+private:
+  std::shared_ptr<Function<dim>> f_;
+};
+
+/// (u, v, w) functions of a bc of type function as one dim-component function.
+template <int dim>
+class ComponentsFunction : public Function<dim>
+{
+public:
+  explicit ComponentsFunction(std::vector<std::shared_ptr<Function<dim>>> f)
+      : Function<dim>(dim), f_(std::move(f))
+  {
+  }
+  double value(const Point<dim> &p, const unsigned int c) const override
+  {
+    return f_[c]->value(p, 0);
+  }
+  void set_time(const double t) override
+  {
+    Function<dim>::set_time(t);
+    for (auto &f : f_)
+      f->set_time(t);
+  }
+
+private:
+  std::vector<std::shared_ptr<Function<dim>>> f_;
+};
+} // namespace
+
+template <int dim>
+FluidDynamicsVANS<dim>::FluidDynamicsVANS(MPI_Comm comm, const FluidParameters &parameters)
+    : comm_(comm), prm_(parameters),
+      pcout_(std::cout, Utilities::MPI::this_mpi_process(comm) == 0), triangulation_(comm),
+      timer_(comm, pcout_,
+             parameters.timer.type == "none" ? TimerOutput::never : TimerOutput::summary,
+             TimerOutput::wall_times)
+{
+  const std::string &file = prm_.file;
+  const unsigned int k = prm_.fem.velocity_order;
+  fe_ = std::make_unique<FESystem<dim>>(FE_Q<dim>(k), dim, FE_Q<dim>(k), 1);
+  eps_fe_ = std::make_unique<FE_Q<dim>>(k);
+  force_fe_ = std::make_unique<FESystem<dim>>(FE_Q<dim>(k), dim);
+  mapping_ = std::make_unique<MappingQ<dim>>(k);
+  dt_ = prm_.simulation_control.time_step;
+  dt_old_ = dt_;
+
+  if (prm_.source_term.enable)
+    source_ =
+        prm_.source_term.xyz.template create<dim>(dim + 1, file, "source term/xyz", true);
+  if (prm_.void_fraction.mode == "function")
+    eps_function_ =
+        prm_.void_fraction.function.template create<dim>(1, file, "void fraction/function");
+  else if (prm_.void_fraction.mode == "file")
+    eps_function_ = std::make_shared<AxialProfileFunction<dim>>(
+        prm_.void_fraction.file_name, file, "void fraction/file name");
+  if (prm_.momentum_exchange.enable)
+    beta_function_ =
+        prm_.momentum_exchange.beta.template create<dim>(1, file, "momentum exchange/beta");
+  initial_function_ = prm_.initial_conditions.uvwp.template create<dim>(
+      dim + 1, file, "initial conditions/uvwp", true);
+  for (unsigned int i = 0; i < prm_.boundary_conditions.conditions.size(); ++i)
+  {
+    const auto &bc = prm_.boundary_conditions.conditions[i];
+    if (bc.type != BoundaryType::function)
+      continue;
+    const std::string key = "boundary conditions/bc " + std::to_string(i);
+    std::vector<std::shared_ptr<Function<dim>>> c;
+    c.push_back(bc.u.template create<dim>(1, file, key + "/u"));
+    c.push_back(bc.v.template create<dim>(1, file, key + "/v"));
+    if (dim == 3)
+      c.push_back(bc.w.template create<dim>(1, file, key + "/w"));
+    boundary_functions_[bc.id] = std::make_shared<ComponentsFunction<dim>>(c);
+  }
+}
+
+template <int dim>
+FluidDynamicsVANS<dim>::~FluidDynamicsVANS()
+{
+  dof_handler_.clear();
+  eps_dof_.clear();
+  force_dof_.clear();
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::set_source_function(std::shared_ptr<Function<dim>> f)
+{
+  source_ = std::move(f);
+}
+template <int dim>
+void FluidDynamicsVANS<dim>::set_void_fraction_function(std::shared_ptr<Function<dim>> f)
+{
+  eps_function_ = std::move(f);
+}
+template <int dim>
+void FluidDynamicsVANS<dim>::set_momentum_exchange_function(
+    std::shared_ptr<Function<dim>> f)
+{
+  beta_function_ = std::move(f);
+}
+template <int dim>
+void FluidDynamicsVANS<dim>::set_initial_condition_function(
+    std::shared_ptr<Function<dim>> f)
+{
+  initial_function_ = std::move(f);
+}
+template <int dim>
+void FluidDynamicsVANS<dim>::set_boundary_velocity_function(
+    unsigned int id, std::shared_ptr<Function<dim>> f)
+{
+  boundary_functions_[id] = std::move(f);
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::make_grid()
+{
+  const auto &bcs = prm_.boundary_conditions.conditions;
+  bool periodic = false;
+  for (const auto &bc : bcs)
+    periodic = periodic || bc.type == BoundaryType::periodic;
+  // Periodicity must be declared on the coarse mesh, before refinement (p4est).
+  core::MeshParameters coarse = prm_.mesh;
+  coarse.initial_refinement = 0;
+  core::create_triangulation(triangulation_, coarse, prm_.file);
+
+  std::set<types::boundary_id> mesh_ids;
+  for (const auto id : triangulation_.get_boundary_ids())
+    mesh_ids.insert(id);
+  for (unsigned int i = 0; i < bcs.size(); ++i)
+  {
+    const std::string key = "boundary conditions/bc " + std::to_string(i) + "/id";
+    std::string allowed;
+    for (const auto id : mesh_ids)
+      allowed += (allowed.empty() ? "" : ", ") + std::to_string(id);
+    if (!mesh_ids.count(bcs[i].id))
+      core::throw_input_error(prm_.file, key,
+                              "the mesh has no boundary id " + std::to_string(bcs[i].id),
+                              "the mesh's boundary ids: " + allowed);
+    if (bcs[i].type == BoundaryType::periodic)
+    {
+      if (!mesh_ids.count(bcs[i].periodic_id))
+        core::throw_input_error(
+            prm_.file, "boundary conditions/bc " + std::to_string(i) + "/periodic_id",
+            "the mesh has no boundary id " + std::to_string(bcs[i].periodic_id),
+            "the mesh's boundary ids: " + allowed);
+    }
+  }
+  if (periodic)
+  {
+    std::vector<GridTools::PeriodicFacePair<
+        typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+        pairs;
+    for (const auto &bc : bcs)
+      if (bc.type == BoundaryType::periodic)
+        GridTools::collect_periodic_faces(triangulation_, bc.id, bc.periodic_id,
+                                          bc.periodic_direction, pairs);
+    triangulation_.add_periodicity(pairs);
+  }
+  if (prm_.mesh.initial_refinement > 0)
+    triangulation_.refine_global(prm_.mesh.initial_refinement);
+
+  // Boundaries without a condition (or with none/outlet) are natural; without one, the
+  // pressure is fixed at one dof to remove the constant from the null space.
+  natural_boundary_ = false;
+  for (const auto id : mesh_ids)
+  {
+    bool essential = false;
+    for (const auto &bc : bcs)
+      if ((bc.id == id || (bc.type == BoundaryType::periodic && bc.periodic_id == id)) &&
+          bc.type != BoundaryType::none && bc.type != BoundaryType::outlet)
+        essential = true;
+    natural_boundary_ = natural_boundary_ || !essential;
+  }
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::setup_dofs()
+{
+  dof_handler_.reinit(triangulation_);
+  dof_handler_.distribute_dofs(*fe_);
+  DoFRenumbering::Cuthill_McKee(dof_handler_);
+  eps_dof_.reinit(triangulation_);
+  eps_dof_.distribute_dofs(*eps_fe_);
+  force_dof_.reinit(triangulation_);
+  force_dof_.distribute_dofs(*force_fe_);
+  owned_ = dof_handler_.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(dof_handler_, relevant_);
+  eps_owned_ = eps_dof_.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(eps_dof_, eps_relevant_);
+  force_owned_ = force_dof_.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(force_dof_, force_relevant_);
+
+  slip_ids_.clear();
+  for (const auto &bc : prm_.boundary_conditions.conditions)
+    if (bc.type == BoundaryType::slip)
+      slip_ids_.push_back(bc.id);
+
+  make_constraints(zero_constraints_, time_, true);
+  make_constraints(nonzero_constraints_, time_, false);
+
+  TrilinosWrappers::SparsityPattern sp(owned_, owned_, relevant_, comm_);
+  DoFTools::make_sparsity_pattern(dof_handler_, sp, zero_constraints_, false,
+                                  Utilities::MPI::this_mpi_process(comm_));
+  sp.compress();
+  system_matrix_.reinit(sp);
+  matrix_valid_ = false;
+
+  present_solution_.reinit(owned_, relevant_, comm_);
+  old_solutions_.assign(2, present_solution_);
+  newton_update_.reinit(owned_, comm_);
+  system_rhs_.reinit(owned_, comm_);
+  eps_.assign(3, VectorType(eps_owned_, eps_relevant_, comm_));
+  eps_next_.reinit(eps_owned_, eps_relevant_, comm_);
+  force_.reinit(force_owned_, force_relevant_, comm_);
+  beta_.reinit(eps_owned_, eps_relevant_, comm_);
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::make_constraints(AffineConstraints<double> &constraints,
+                                              const double t, const bool homogeneous) const
+{
+  constraints.clear();
+  constraints.reinit(relevant_);
+  DoFTools::make_hanging_node_constraints(dof_handler_, constraints);
+  for (const auto &bc : prm_.boundary_conditions.conditions)
+    if (bc.type == BoundaryType::periodic)
+      DoFTools::make_periodicity_constraints(dof_handler_, bc.id, bc.periodic_id,
+                                             bc.periodic_direction, constraints);
+  // Dirichlet before slip: deal.II skips dofs already constrained, so the edges shared
+  // by an inlet and a slip wall keep the full inlet velocity.
+  const FEValuesExtractors::Vector velocities(0);
+  const ComponentMask mask = fe_->component_mask(velocities);
+  const Functions::ZeroFunction<dim> zero(dim + 1);
+  for (const auto &bc : prm_.boundary_conditions.conditions)
+  {
+    if (bc.type == BoundaryType::noslip ||
+        (bc.type == BoundaryType::function && homogeneous))
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, bc.id, zero,
+                                               constraints, mask);
+    else if (bc.type == BoundaryType::function)
+    {
+      auto it = boundary_functions_.find(bc.id);
+      VelocityAsSystemFunction<dim> f(it->second);
+      f.set_time(t);
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, bc.id, f,
+                                               constraints, mask);
+    }
+  }
+  if (!slip_ids_.empty())
+  {
+    const std::set<types::boundary_id> ids(slip_ids_.begin(), slip_ids_.end());
+    VectorTools::compute_no_normal_flux_constraints(dof_handler_, 0, ids, constraints,
+                                                    *mapping_);
+  }
+  if (!natural_boundary_)
+  {
+    // Pin the lowest-numbered unconstrained pressure dof to 0 (same on every rank).
+    const IndexSet pressure_dofs = DoFTools::extract_dofs(
+        dof_handler_, fe_->component_mask(FEValuesExtractors::Scalar(dim)));
+    types::global_dof_index local = numbers::invalid_dof_index;
+    for (const auto i : pressure_dofs)
+      if (!constraints.is_constrained(i))
+      {
+        local = i;
+        break;
+      }
+    const types::global_dof_index pin = Utilities::MPI::min(local, comm_);
+    if (relevant_.is_element(pin))
+      constraints.add_line(pin);
+  }
+  constraints.close();
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::interpolate_void_fraction(const double t)
+{
+  VectorType owned(eps_owned_, comm_);
+  if (eps_function_)
+  {
+    eps_function_->set_time(t);
+    VectorTools::interpolate(*mapping_, eps_dof_, *eps_function_, owned);
+  }
+  else
+    owned = 1.;
+  eps_[0] = owned;
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::setup()
+{
+  TimerOutput::Scope scope(timer_, "setup");
+  make_grid();
+  setup_dofs();
+  time_ = 0;
+  step_ = 0;
+  interpolate_void_fraction(time_);
+  eps_[1] = eps_[0];
+  eps_[2] = eps_[0];
+  VectorType owned(owned_, comm_);
+  initial_function_->set_time(time_);
+  VectorTools::interpolate(*mapping_, dof_handler_, *initial_function_, owned);
+  nonzero_constraints_.distribute(owned);
+  present_solution_ = owned;
+  old_solutions_[0] = present_solution_;
+  old_solutions_[1] = present_solution_;
+  pcout_ << "eunoe-fluid: " << triangulation_.n_global_active_cells() << " cells, "
+         << dof_handler_.n_dofs() << " dofs (Q" << prm_.fem.velocity_order << "-Q"
+         << prm_.fem.velocity_order << "), "
+         << (prm_.vans.model == VANSModel::model_a ? "VANS model A" : "VANS model B")
+         << (prm_.vans.grad_div ? ", grad-div" : "") << ", "
+         << Utilities::MPI::n_mpi_processes(comm_) << " rank(s)" << std::endl;
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::set_void_fraction(const VectorType &eps)
+{
+  eps_next_ = eps;
+  eps_pending_ = true;
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::set_particle_fluid_force(const VectorType &force,
+                                                      const VectorType *beta)
+{
+  force_ = force;
+  have_force_ = true;
+  if (beta)
+  {
+    beta_ = *beta;
+    have_beta_ = true;
+  }
+  else
+    have_beta_ = false;
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
+{
+  TimerOutput::Scope scope(timer_,
+                           assemble_matrix ? "assemble jacobian" : "assemble residual");
+  if (assemble_matrix)
+    system_matrix_ = 0;
+  system_rhs_ = 0;
+
+  const unsigned int k = prm_.fem.velocity_order;
+  const QGauss<dim> quadrature(k + 1);
+  const unsigned int nq = quadrature.size();
+  const unsigned int dpc = fe_->n_dofs_per_cell();
+  const bool transient = bdf_order_ > 0;
+  const bool model_a = prm_.vans.model == VANSModel::model_a;
+  const bool use_eps_t = transient && prm_.vans.void_fraction_time_derivative;
+  const double nu = prm_.physical_properties.kinematic_viscosity;
+  const double inv_rho = 1. / prm_.physical_properties.density;
+  const double inv_dt = transient ? 1. / dt_ : 0.;
+  const auto alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
+
+  FEValues<dim> fv(*mapping_, *fe_, quadrature,
+                   update_values | update_gradients | update_hessians |
+                       update_quadrature_points | update_JxW_values);
+  FEValues<dim> ev(*mapping_, *eps_fe_, quadrature, update_values | update_gradients);
+  FEValues<dim> ffv(*mapping_, *force_fe_, quadrature, update_values);
+  const FEValuesExtractors::Vector vel(0);
+  const FEValuesExtractors::Scalar pres(dim);
+
+  FullMatrix<double> cell_matrix(dpc, dpc);
+  Vector<double> cell_rhs(dpc);
+  std::vector<types::global_dof_index> dof_indices(dpc);
+
+  std::vector<Tensor<1, dim>> u(nq), u1(nq), u2(nq), lap_u(nq), grad_p(nq), grad_eps(nq),
+      force(nq);
+  std::vector<Tensor<2, dim>> grad_u(nq);
+  std::vector<double> p(nq), div_u(nq), eps(nq), eps1(nq), eps2(nq), beta(nq, 0.);
+  std::vector<Vector<double>> src(nq, Vector<double>(dim + 1));
+
+  std::vector<Tensor<1, dim>> phi_u(dpc), lap_phi_u(dpc), grad_phi_p(dpc), ugw(dpc);
+  std::vector<Tensor<2, dim>> grad_phi_u(dpc);
+  std::vector<double> div_phi_u(dpc), phi_p(dpc);
+
+  for (const auto &cell : dof_handler_.active_cell_iterators())
+  {
+    if (!cell->is_locally_owned())
+      continue;
+    fv.reinit(cell);
+    const typename DoFHandler<dim>::active_cell_iterator ecell(
+        &triangulation_, cell->level(), cell->index(), &eps_dof_);
+    ev.reinit(ecell);
+    fv[vel].get_function_values(present_solution_, u);
+    fv[vel].get_function_gradients(present_solution_, grad_u);
+    fv[vel].get_function_divergences(present_solution_, div_u);
+    fv[vel].get_function_laplacians(present_solution_, lap_u);
+    fv[pres].get_function_values(present_solution_, p);
+    fv[pres].get_function_gradients(present_solution_, grad_p);
+    if (transient)
+    {
+      fv[vel].get_function_values(old_solutions_[0], u1);
+      if (bdf_order_ == 2)
+        fv[vel].get_function_values(old_solutions_[1], u2);
+    }
+    ev.get_function_values(eps_[0], eps);
+    ev.get_function_gradients(eps_[0], grad_eps);
+    if (use_eps_t)
+    {
+      ev.get_function_values(eps_[1], eps1);
+      if (bdf_order_ == 2)
+        ev.get_function_values(eps_[2], eps2);
+    }
+    if (have_beta_)
+      ev.get_function_values(beta_, beta);
+    else if (beta_function_)
+    {
+      beta_function_->set_time(time_);
+      beta_function_->value_list(fv.get_quadrature_points(), beta);
+    }
+    if (have_force_)
+    {
+      const typename DoFHandler<dim>::active_cell_iterator fcell(
+          &triangulation_, cell->level(), cell->index(), &force_dof_);
+      ffv.reinit(fcell);
+      ffv[vel].get_function_values(force_, force);
+    }
+    if (source_)
+    {
+      source_->set_time(time_);
+      source_->vector_value_list(fv.get_quadrature_points(), src);
+    }
+    const double h = equivalent_diameter<dim>(cell->measure());
+    cell_matrix = 0;
+    cell_rhs = 0;
+
+    for (unsigned int q = 0; q < nq; ++q)
+    {
+      const double JxW = fv.JxW(q);
+      Tensor<1, dim> u_t;
+      double eps_t = 0;
+      if (transient)
+      {
+        u_t = alpha[0] * u[q] + alpha[1] * u1[q];
+        if (bdf_order_ == 2)
+          u_t += alpha[2] * u2[q];
+      }
+      if (use_eps_t)
+      {
+        eps_t = alpha[0] * eps[q] + alpha[1] * eps1[q];
+        if (bdf_order_ == 2)
+          eps_t += alpha[2] * eps2[q];
+      }
+      const double e = eps[q];
+      const double b = beta[q] * inv_rho;
+      const double cp = model_a ? e : 1.; // pressure and viscous weights (model A: eps)
+      Tensor<1, dim> s, f;
+      for (unsigned int d = 0; d < dim; ++d)
+        s[d] = src[q][d];
+      const double s_mass = src[q][dim];
+      if (have_force_)
+        f = force[q] * inv_rho;
+      const Tensor<1, dim> adv = grad_u[q] * u[q];
+      // Strong residuals of momentum and continuity (doc/fluid.md).
+      Tensor<1, dim> r_m =
+          e * (u_t + adv) + cp * grad_p[q] - cp * nu * lap_u[q] + b * u[q] - f - s;
+      if (model_a)
+        r_m -= nu * (grad_u[q] * grad_eps[q]);
+      const double r_c = eps_t + e * div_u[q] + u[q] * grad_eps[q] - s_mass;
+      const double tau = gls_tau(inv_dt, u[q].norm(), h, nu);
+      const double gamma = prm_.vans.grad_div ? grad_div_gamma(u[q].norm(), h, nu) : 0.;
+
+      for (unsigned int i = 0; i < dpc; ++i)
+      {
+        phi_u[i] = fv[vel].value(i, q);
+        grad_phi_u[i] = fv[vel].gradient(i, q);
+        div_phi_u[i] = trace(grad_phi_u[i]);
+        const Tensor<3, dim> hess = fv[vel].hessian(i, q);
+        for (unsigned int c = 0; c < dim; ++c)
+        {
+          double l = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+            l += hess[c][d][d];
+          lap_phi_u[i][c] = l;
+        }
+        phi_p[i] = fv[pres].value(i, q);
+        grad_phi_p[i] = fv[pres].gradient(i, q);
+        ugw[i] = grad_phi_u[i] * u[q];
+      }
+
+      for (unsigned int i = 0; i < dpc; ++i)
+      {
+        double r = e * (u_t + adv) * phi_u[i] +
+                   cp * nu * scalar_product(grad_u[q], grad_phi_u[i]) -
+                   cp * p[q] * div_phi_u[i] + (b * u[q] - f - s) * phi_u[i] +
+                   tau * (r_m * ugw[i]) + gamma * r_c * div_phi_u[i] + r_c * phi_p[i] +
+                   tau * (r_m * grad_phi_p[i]);
+        if (model_a)
+          r -= p[q] * (grad_eps[q] * phi_u[i]);
+        cell_rhs(i) -= r * JxW;
+      }
+
+      if (!assemble_matrix)
+        continue;
+      for (unsigned int j = 0; j < dpc; ++j)
+      {
+        // Linearisation in the direction of shape function j; tau and gamma are frozen.
+        const Tensor<1, dim> lm =
+            e * (alpha[0] * phi_u[j] + grad_u[q] * phi_u[j] + grad_phi_u[j] * u[q]) +
+            b * phi_u[j];
+        Tensor<1, dim> dr_m = lm + cp * grad_phi_p[j] - cp * nu * lap_phi_u[j];
+        if (model_a)
+          dr_m -= nu * (grad_phi_u[j] * grad_eps[q]);
+        const double dr_c = e * div_phi_u[j] + phi_u[j] * grad_eps[q];
+        for (unsigned int i = 0; i < dpc; ++i)
+        {
+          double a =
+              lm * phi_u[i] + cp * nu * scalar_product(grad_phi_u[j], grad_phi_u[i]) -
+              cp * phi_p[j] * div_phi_u[i] + tau * (dr_m * ugw[i]) +
+              tau * (r_m * (grad_phi_u[i] * phi_u[j])) + gamma * dr_c * div_phi_u[i] +
+              dr_c * phi_p[i] + tau * (dr_m * grad_phi_p[i]);
+          if (model_a)
+            a -= phi_p[j] * (grad_eps[q] * phi_u[i]);
+          cell_matrix(i, j) += a * JxW;
+        }
+      }
+    }
+    cell->get_dof_indices(dof_indices);
+    if (assemble_matrix)
+      zero_constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices,
+                                                   system_matrix_, system_rhs_);
+    else
+      zero_constraints_.distribute_local_to_global(cell_rhs, dof_indices, system_rhs_);
+  }
+  if (assemble_matrix)
+    system_matrix_.compress(VectorOperation::add);
+  system_rhs_.compress(VectorOperation::add);
+}
+
+template <int dim>
+unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
+{
+  TimerOutput::Scope scope(timer_, "linear solve");
+  const auto &ls = prm_.linear_solver;
+  const double tol =
+      std::max(ls.relative_residual * system_rhs_.l2_norm(), ls.minimum_residual);
+  SolverControl control(ls.max_iterations, tol, false, false);
+  newton_update_ = 0;
+  if (ls.method == "direct")
+  {
+    TrilinosWrappers::SolverDirect solver(control);
+    solver.solve(system_matrix_, newton_update_, system_rhs_);
+  }
+  else
+  {
+    if (new_matrix || !preconditioner_)
+    {
+      if (ls.preconditioner == "amg")
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic = false;
+        data.higher_order_elements = prm_.fem.velocity_order > 1;
+        data.n_cycles = ls.amg_n_cycles;
+        data.w_cycle = ls.amg_w_cycles;
+        data.aggregation_threshold = ls.amg_aggregation_threshold;
+        data.smoother_sweeps = ls.amg_smoother_sweeps;
+        data.smoother_overlap = ls.amg_smoother_overlap;
+        data.smoother_type = "ILU";
+        data.coarse_type = "ILU";
+        std::vector<std::vector<bool>> modes;
+        DoFTools::extract_constant_modes(dof_handler_, ComponentMask(dim + 1, true), modes);
+        data.constant_modes = modes;
+        auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        amg->initialize(system_matrix_, data);
+        preconditioner_ = std::move(amg);
+      }
+      else
+      {
+        auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+        ilu->initialize(system_matrix_, TrilinosWrappers::PreconditionILU::AdditionalData(
+                                            ls.ilu_fill, ls.ilu_absolute_tolerance,
+                                            ls.ilu_relative_tolerance, 0));
+        preconditioner_ = std::move(ilu);
+      }
+    }
+    TrilinosWrappers::SolverGMRES solver(
+        control,
+        TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
+    try
+    {
+      solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_);
+    }
+    catch (const SolverControl::NoConvergence &e)
+    {
+      pcout_ << "  warning: GMRES did not converge in " << e.last_step
+             << " iterations (residual " << e.last_residual << ")" << std::endl;
+    }
+  }
+  if (ls.verbose)
+    pcout_ << "    linear solver: " << control.last_step() << " iterations, residual "
+           << control.last_value() << std::endl;
+  zero_constraints_.distribute(newton_update_);
+  return control.last_step();
+}
+
+template <int dim>
+unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
+{
+  const auto &nl = prm_.non_linear_solver;
+  assemble(false);
+  double r = system_rhs_.l2_norm();
+  const double r0 = r;
+  bool need_matrix = !nl.inexact || !matrix_valid_;
+  unsigned int it = 0;
+  last_linear_ = 0;
+  VectorType owned(owned_, comm_), trial(owned_, comm_);
+  if (nl.verbose)
+    pcout_ << "  Newton 0: residual " << r << std::endl;
+  while (r > nl.tolerance && it < nl.max_iterations)
+  {
+    if (need_matrix)
+    {
+      assemble(true);
+      matrix_valid_ = true;
+    }
+    last_linear_ += solve_linear(need_matrix);
+    owned = present_solution_;
+    // Backtracking on the residual norm: full steps once in the basin of convergence.
+    double step = 1., r_new = r;
+    for (unsigned int ls = 0; ls < 6; ++ls)
+    {
+      trial = owned;
+      trial.add(step, newton_update_);
+      present_solution_ = trial;
+      assemble(false);
+      r_new = system_rhs_.l2_norm();
+      if (r_new < r || ls == 5)
+        break;
+      step *= 0.5;
+    }
+    ++it;
+    if (nl.verbose)
+      pcout_ << "  Newton " << it << ": residual " << r_new << " (step " << step << ")"
+             << std::endl;
+    need_matrix = !nl.inexact || !(r_new < nl.matrix_tolerance * r);
+    r = r_new;
+  }
+  if (r > nl.tolerance)
+    pcout_ << "  warning: Newton stopped at residual " << r << " (initial " << r0
+           << ", tolerance " << nl.tolerance << ") after " << it << " iterations"
+           << std::endl;
+  last_residual_ = r;
+  last_newton_ = it;
+  return it;
+}
+
+template <int dim>
+unsigned int FluidDynamicsVANS<dim>::advance()
+{
+  const bool steady = prm_.simulation_control.method == "steady";
+  if (steady)
+    bdf_order_ = 0;
+  else
+  {
+    bdf_order_ = (prm_.simulation_control.method == "bdf2" && step_ >= 1) ? 2 : 1;
+    old_solutions_[1] = old_solutions_[0];
+    old_solutions_[0] = present_solution_;
+    eps_[2] = eps_[1];
+    eps_[1] = eps_[0];
+    dt_old_ = dt_;
+    dt_ = prm_.simulation_control.time_step;
+    if (step_ == 0)
+      dt_old_ = dt_;
+    time_ += dt_;
+    ++step_;
+  }
+  if (eps_pending_)
+  {
+    eps_[0] = eps_next_;
+    eps_pending_ = false;
+    eps_external_ = true;
+  }
+  else if (!eps_external_)
+    interpolate_void_fraction(time_);
+  if (steady)
+    ++step_;
+  make_constraints(nonzero_constraints_, time_, false);
+  VectorType owned(owned_, comm_);
+  owned = present_solution_;
+  nonzero_constraints_.distribute(owned);
+  present_solution_ = owned;
+  return solve_nonlinear();
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::run()
+{
+  const auto &sc = prm_.simulation_control;
+  if (sc.output_frequency > 0)
+    output_results();
+  if (sc.method == "steady")
+  {
+    advance();
+    pcout_ << "steady solve: " << last_newton_ << " Newton iterations, " << last_linear_
+           << " linear iterations, residual " << last_residual_ << std::endl;
+    if (sc.output_frequency > 0)
+      output_results();
+  }
+  else
+    while (time_ < sc.time_end - 1e-9 * sc.time_step)
+    {
+      advance();
+      if (step_ % sc.log_frequency == 0)
+        pcout_ << "step " << step_ << " t = " << time_ << ": " << last_newton_
+               << " Newton iterations, " << last_linear_ << " linear iterations, residual "
+               << last_residual_ << std::endl;
+      if (sc.output_frequency > 0 && step_ % sc.output_frequency == 0)
+        output_results();
+    }
+  if (prm_.timer.type != "none")
+    timer_.print_summary();
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::output_results()
+{
+  TimerOutput::Scope scope(timer_, "output");
+  const auto &sc = prm_.simulation_control;
+  if (Utilities::MPI::this_mpi_process(comm_) == 0)
+    std::filesystem::create_directories(sc.output_path);
+  MPI_Barrier(comm_);
+  const FlowPostprocessor<dim> post(prm_.physical_properties.density);
+  DataOut<dim> data_out;
+  data_out.attach_triangulation(triangulation_);
+  data_out.add_data_vector(dof_handler_, present_solution_, post);
+  data_out.add_data_vector(eps_dof_, eps_[0], "void_fraction");
+  Vector<float> subdomain(triangulation_.n_active_cells());
+  for (auto &v : subdomain)
+    v = triangulation_.locally_owned_subdomain();
+  data_out.add_data_vector(subdomain, "subdomain");
+  data_out.build_patches(*mapping_, prm_.fem.velocity_order);
+  const std::string pvtu = data_out.write_vtu_with_pvtu_record(
+      sc.output_path, sc.output_name, pvd_records_.size(), comm_, 5);
+  pvd_records_.emplace_back(time_, pvtu);
+  if (Utilities::MPI::this_mpi_process(comm_) == 0)
+  {
+    std::ofstream pvd(sc.output_path + sc.output_name + ".pvd");
+    DataOutBase::write_pvd_record(pvd, pvd_records_);
+  }
+  if (prm_.output.axial_pressure)
+  {
+    const std::string name = sc.output_path + sc.output_name + "_axial_pressure.dat";
+    if (pvd_records_.size() == 1)
+      write_axial_pressure_header(name, prm_.physical_properties.density, comm_);
+    const AxialProfile profile = compute_axial_pressure(
+        *mapping_, dof_handler_, present_solution_, dim,
+        prm_.output.axial_pressure_stations, prm_.physical_properties.density);
+    append_axial_pressure(name, time_, profile, comm_);
+  }
+}
+
+template <int dim>
+std::vector<std::pair<double, double>> FluidDynamicsVANS<dim>::axial_pressure() const
+{
+  const AxialProfile profile = compute_axial_pressure(
+      *mapping_, dof_handler_, present_solution_, dim, prm_.output.axial_pressure_stations,
+      prm_.physical_properties.density);
+  std::vector<std::pair<double, double>> out;
+  for (unsigned int i = 0; i < profile.position.size(); ++i)
+    out.emplace_back(profile.position[i], profile.pressure[i]);
+  return out;
+}
+
+template <int dim>
+std::pair<double, double>
+FluidDynamicsVANS<dim>::compute_l2_errors(const Function<dim> &exact_function) const
+{
+  const unsigned int k = prm_.fem.velocity_order;
+  const QGauss<dim> quadrature(k + 2);
+  FEValues<dim> fv(*mapping_, *fe_, quadrature,
+                   update_values | update_quadrature_points | update_JxW_values);
+  const FEValuesExtractors::Vector vel(0);
+  const FEValuesExtractors::Scalar pres(dim);
+  const unsigned int nq = quadrature.size();
+  std::vector<Tensor<1, dim>> u(nq);
+  std::vector<double> p(nq);
+  std::vector<Vector<double>> ex(nq, Vector<double>(dim + 1));
+  auto &exact = const_cast<Function<dim> &>(exact_function);
+  exact.set_time(time_);
+  // Pass 1: means of p_h and p; pass 2: errors.
+  double sums[3] = {0, 0, 0};
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const double shift = pass == 0 ? 0. : (sums[0] - sums[1]) / sums[2];
+    double err[2] = {0, 0};
+    for (const auto &cell : dof_handler_.active_cell_iterators())
+    {
+      if (!cell->is_locally_owned())
+        continue;
+      fv.reinit(cell);
+      fv[vel].get_function_values(present_solution_, u);
+      fv[pres].get_function_values(present_solution_, p);
+      exact.vector_value_list(fv.get_quadrature_points(), ex);
+      for (unsigned int q = 0; q < nq; ++q)
+      {
+        if (pass == 0)
+        {
+          sums[0] += p[q] * fv.JxW(q);
+          sums[1] += ex[q][dim] * fv.JxW(q);
+          sums[2] += fv.JxW(q);
+        }
+        else
+        {
+          for (unsigned int d = 0; d < dim; ++d)
+            err[0] += std::pow(u[q][d] - ex[q][d], 2) * fv.JxW(q);
+          err[1] += std::pow(p[q] - ex[q][dim] - shift, 2) * fv.JxW(q);
+        }
+      }
+    }
+    if (pass == 0)
+      Utilities::MPI::sum(ArrayView<const double>(sums, 3), comm_,
+                          ArrayView<double>(sums, 3));
+    else
+    {
+      Utilities::MPI::sum(ArrayView<const double>(err, 2), comm_,
+                          ArrayView<double>(err, 2));
+      return {std::sqrt(err[0]), std::sqrt(err[1])};
+    }
+  }
+  return {0., 0.};
+}
+
+template <int dim>
+double FluidDynamicsVANS<dim>::kinetic_energy() const
+{
+  const QGauss<dim> quadrature(prm_.fem.velocity_order + 2);
+  FEValues<dim> fv(*mapping_, *fe_, quadrature, update_values | update_JxW_values);
+  const FEValuesExtractors::Vector vel(0);
+  std::vector<Tensor<1, dim>> u(quadrature.size());
+  double e = 0;
+  for (const auto &cell : dof_handler_.active_cell_iterators())
+  {
+    if (!cell->is_locally_owned())
+      continue;
+    fv.reinit(cell);
+    fv[vel].get_function_values(present_solution_, u);
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      e += 0.5 * u[q].norm_square() * fv.JxW(q);
+  }
+  return Utilities::MPI::sum(e, comm_);
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::evaluate(
+    const typename Triangulation<dim>::active_cell_iterator &cell,
+    const std::vector<Point<dim>> &unit_points, std::vector<Tensor<1, dim>> &velocity,
+    std::vector<Tensor<1, dim>> &pressure_gradient,
+    std::vector<Tensor<1, dim>> &vorticity) const
+{
+  const Quadrature<dim> quadrature(unit_points);
+  FEValues<dim> fv(*mapping_, *fe_, quadrature, update_values | update_gradients);
+  const typename DoFHandler<dim>::active_cell_iterator dcell(&triangulation_, cell->level(),
+                                                             cell->index(), &dof_handler_);
+  fv.reinit(dcell);
+  const unsigned int n = unit_points.size();
+  velocity.resize(n);
+  pressure_gradient.resize(n);
+  vorticity.resize(n);
+  std::vector<Tensor<2, dim>> grad_u(n);
+  fv[FEValuesExtractors::Vector(0)].get_function_values(present_solution_, velocity);
+  fv[FEValuesExtractors::Vector(0)].get_function_gradients(present_solution_, grad_u);
+  fv[FEValuesExtractors::Scalar(dim)].get_function_gradients(present_solution_,
+                                                             pressure_gradient);
+  for (unsigned int q = 0; q < n; ++q)
+  {
+    pressure_gradient[q] *= prm_.physical_properties.density;
+    vorticity[q] = Tensor<1, dim>();
+    if constexpr (dim == 2)
+      vorticity[q][0] = grad_u[q][1][0] - grad_u[q][0][1];
+    else
+    {
+      vorticity[q][0] = grad_u[q][2][1] - grad_u[q][1][2];
+      vorticity[q][1] = grad_u[q][0][2] - grad_u[q][2][0];
+      vorticity[q][2] = grad_u[q][1][0] - grad_u[q][0][1];
+    }
+  }
+}
+
+template class FluidDynamicsVANS<2>;
+template class FluidDynamicsVANS<3>;
+} // namespace eunoe::fluid
