@@ -14,8 +14,8 @@ def progress(items: Iterable[T], total: int | None = None, label: str = "",
              enabled: bool = True, stream=None) -> Iterator[T]:
     """Yields ``items`` and draws ``label [#####.....] i/n  elapsed`` on ``stream``.
 
-    Redraws at most ten times a second, so that walking thousands of frames costs
-    nothing measurable; ends with a newline so that later output starts clean.
+    Redraws at most ten times a second on a terminal (once, at the end, into a log), so
+    that walking thousands of frames costs nothing measurable.
     """
     stream = sys.stderr if stream is None else stream
     if total is None:
@@ -28,6 +28,8 @@ def progress(items: Iterable[T], total: int | None = None, label: str = "",
         return
     start = time.monotonic()
     last = 0.0
+    # Redrawing with '\r' only makes sense on a terminal; a log gets the final line.
+    interactive = hasattr(stream, "isatty") and stream.isatty()
     width = 30
     count = 0
 
@@ -47,7 +49,7 @@ def progress(items: Iterable[T], total: int | None = None, label: str = "",
         yield item
         count += 1
         now = time.monotonic()
-        if now - last > 0.1:
+        if interactive and now - last > 0.1:
             draw()
             last = now
     draw(final=True)

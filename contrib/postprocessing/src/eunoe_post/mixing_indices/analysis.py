@@ -17,7 +17,7 @@ from ..progress import progress
 from .doucet import doucet_eigen, doucet_index
 from .flows_through import flows_through
 from .mixing_times import LEVELS, mixing_times
-from .nnm import N_NEIGHBOURS, nnm_index, normalise_nnm, split_in_halves
+from .nnm import N_NEIGHBOURS, nearest_neighbours, normalise_nnm, particle_indices_from_neighbours, split_in_halves
 from .principal_component import doucet_principal_component, nnm_principal_component
 
 NNM_SPLITS = ("r", "theta", "z")
@@ -53,7 +53,10 @@ def mixing_step(reference: ParticleFrame, frame: ParticleFrame, groups: dict[str
     """Raw NNM per split, lambda_t and |w_t| of one frame against the reference."""
     i_ref, i_fr = _align(reference, frame)
     pos = frame.positions[i_fr]
-    nnm = {k: nnm_index(pos, g[i_ref], n_neighbours) for k, g in groups.items()}
+    nnm = {}
+    if groups:
+        nb = nearest_neighbours(pos, n_neighbours)
+        nnm = {k: float(np.mean(particle_indices_from_neighbours(nb, g[i_ref]))) for k, g in groups.items()}
     names = tuple(component_names(doucet_system)[c] for c in doucet_cols)
     x_t = coordinates(pos, doucet_system, axis)[:, doucet_cols]
     x_0 = coordinates(reference.positions[i_ref], doucet_system, axis)[:, doucet_cols]

@@ -38,9 +38,14 @@ def nearest_neighbours(positions: np.ndarray, n_neighbours: int = N_NEIGHBOURS) 
 def nnm_particle_indices(positions: np.ndarray, groups: np.ndarray,
                          n_neighbours: int = N_NEIGHBOURS) -> np.ndarray:
     """M_n = 2 N_n,diff / N_neighbours per particle (Eq. 7.22), in [0, 2]."""
-    nb = nearest_neighbours(positions, n_neighbours)
-    n_diff = np.count_nonzero(groups[nb] != groups[:, None], axis=1)
-    return 2.0 * n_diff / n_neighbours
+    return particle_indices_from_neighbours(nearest_neighbours(positions, n_neighbours), groups)
+
+
+def particle_indices_from_neighbours(neighbours: np.ndarray, groups: np.ndarray) -> np.ndarray:
+    """M_n from a neighbour table, so that one KD-tree query serves the r, theta and z
+    splits of a frame."""
+    n_diff = np.count_nonzero(groups[neighbours] != groups[:, None], axis=1)
+    return 2.0 * n_diff / neighbours.shape[1]
 
 
 def nnm_index(positions: np.ndarray, groups: np.ndarray, n_neighbours: int = N_NEIGHBOURS) -> float:
