@@ -39,6 +39,7 @@ def main(out: Path) -> None:
     times = np.arange(0.0, 15.0 + 1e-9, 0.25)
     eps = 0.55 - 0.13 * np.exp(-times / 1.0) + 0.004 * np.sin(5.3 * times) + 0.001 * rng.standard_normal(len(times))
     fluid, parts = [], []
+    h_prev = None
     pos = np.column_stack([rng.uniform(D / 2, 0.1, N), rng.uniform(-SIDE / 2 + D / 2, SIDE / 2 - D / 2, (2, N)).T])
     for k, (t, e) in enumerate(zip(times, eps)):
         h = mass / (RHO_P * AREA * (1 - e))

@@ -30,7 +30,12 @@ def _components(text):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="eunoe-post", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(
+        prog="eunoe-post",
+        description="Post-processing of Eunoe CFD-DEM output (.pvd/.vtu): 'bed' for the pressure drop, "
+                    "pressure profile, bed voidage and pseudo-steady state (thesis 6.4-6.5), 'mixing' for "
+                    "the NNM and Doucet mixing indices (thesis 7.4-7.5). 'eunoe-post COMMAND --help' "
+                    "lists each one's options.")
     sub = p.add_subparsers(dest="command", required=True, metavar="{bed,mixing}")
 
     b = sub.add_parser("bed", help="pressure drop and profile, bed voidage, pseudo-steady state",
@@ -105,7 +110,8 @@ def _fmt(x: float) -> str:
 
 
 def _report_bed(res, out) -> None:
-    print(f"particle mass M_p = {res.particle_mass:.6g} kg; analytic -Delta p (Eq. 6.35) = {res.analytic_drop:.6g} Pa")
+    drop = "n/a (no fluid density)" if math.isnan(res.analytic_drop) else f"{res.analytic_drop:.6g} Pa"
+    print(f"particle mass M_p = {res.particle_mass:.6g} kg; analytic -Delta p (Eq. 6.35) = {drop}")
     ss = res.steady_state
     if ss is not None:
         if ss.reached:

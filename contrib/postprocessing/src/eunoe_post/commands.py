@@ -51,7 +51,8 @@ def bed(*, particle_density: float, area: float | None = None, column_diameter: 
     if (fluid is not None or axial_table is not None) and fluid_density is None:
         raise ValueError("the fluid density is needed for Eq. 6.35 and 6.37: give --fluid-density (kg/m^3)")
     if fluid_density is None:
-        fluid_density = 0.0
+        # particles alone: Eq. 6.36 needs no rho_f, and Eq. 6.35 is then not reported
+        fluid_density = float("nan")
     if not 0.0 < fraction <= 1.0:
         raise ValueError(f"--fraction {fraction}: must be in (0, 1]")
     a = cross_section_area(area, column_diameter)

@@ -188,7 +188,7 @@ def write_bed_outputs(res: BedResult, out_dir: str | Path) -> list[Path]:
         written.append(path)
     summary = {
         "particle_mass": res.particle_mass,
-        "analytic_pressure_drop": res.analytic_drop,
+        "analytic_pressure_drop": None if np.isnan(res.analytic_drop) else res.analytic_drop,
         "steady_state_of": res.steady_state_of,
         "steady_state": asdict(res.steady_state) if res.steady_state else None,
         "statistics": {k: asdict(v) for k, v in res.statistics.items()},
