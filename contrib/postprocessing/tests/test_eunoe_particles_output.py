@@ -46,6 +46,9 @@ def test_small_packing(tmp_path):
     assert len(last) == N_INSERTED
     assert len(np.unique(last.ids)) == N_INSERTED
     np.testing.assert_allclose(last.diameters, DIAMETER, rtol=1e-12)
+    # settled: dropped from up to 7.5 cm (about 1.2 m/s at impact), at rest by the end
+    assert last.velocities is not None
+    assert np.max(np.linalg.norm(last.velocities, axis=1)) < 0.01
     # all inside the box, resting on the floor at x = 0 (gravity along -x)
     r = DIAMETER / 2
     assert np.all(last.positions[:, 0] >= r * 0.9) and np.all(last.positions[:, 0] <= LENGTH)
