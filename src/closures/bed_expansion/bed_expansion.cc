@@ -169,7 +169,7 @@ void write_bed_expansion_table(std::ostream &os, const BedExpansionParameters &p
          << fixed(bed_height(s.bed_mass, s.rho_p, par.column_diameter, r.eps_rz), 3)
          << std::setw(9)
          << fixed(bed_height(s.bed_mass, s.rho_p, par.column_diameter, r.eps_drag[0]), 3)
-         << (r.below_minimum_fluidization ? "  below U_mf: packed bed" : "") << "\n";
+         << (r.below_minimum_fluidization ? "  below Ergun U_mf" : "") << "\n";
     }
   }
   os << "\n(nan: the drag balance of that law has no bed at this U: washed out or "

@@ -42,7 +42,7 @@ struct ParticleSpecies
 
 struct BedExpansionParameters
 {
-  static constexpr unsigned int max_particle_types = 16;
+  static constexpr unsigned int max_particle_types = 10;
 
   bool water = true;          ///< liquid = water: properties from the temperature
   double temperature = 30;    ///< C
