@@ -1,1 +1,13 @@
-# Tests of eunoe_fluid (issue 3). Each checks a physical or numerical fact.
+# Tests of eunoe_fluid (issue 3). Each checks a physical or numerical fact; see the
+# comment at the top of each source.
+eunoe_add_test(NAME fluid_mms SOURCES test_mms.cc LIBRARIES core fluid TIMEOUT 200
+               ARGS 1:ns:steady 1:ns:bdf2 2:ns:steady 2:ns:bdf2)
+eunoe_add_test(NAME fluid_vans_mms SOURCES test_mms.cc LIBRARIES core fluid TIMEOUT 200
+               ARGS 1:modelA:steady 1:modelB:steady 1:modelA:bdf2 1:modelB:bdf2
+                    2:modelA:bdf2 2:modelB:bdf2)
+eunoe_add_test(NAME fluid_cylinder_flow SOURCES test_cylinder_flow.cc LIBRARIES core fluid
+               TIMEOUT 200)
+eunoe_add_test(NAME fluid_darcy_zone SOURCES test_darcy_zone.cc LIBRARIES core fluid
+               TIMEOUT 100)
+eunoe_add_test(NAME fluid_taylor_green SOURCES test_taylor_green.cc LIBRARIES core fluid
+               TIMEOUT 100)
