@@ -18,11 +18,18 @@ std::string user_message(const dealii::ExceptionBase &e)
 {
   std::ostringstream os;
   e.print_info(os);
-  std::string s = os.str();
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-    s.pop_back();
-  std::size_t b = s.find_first_not_of(" \n");
-  return b == std::string::npos ? std::string() : s.substr(b);
+  // One line: deal.II spreads the entry, its value and the pattern over several.
+  std::string out;
+  for (const char c : os.str())
+  {
+    const bool space = c == ' ' || c == '\n' || c == '\t';
+    if (space && (out.empty() || out.back() == ' '))
+      continue;
+    out += space ? ' ' : c;
+  }
+  while (!out.empty() && out.back() == ' ')
+    out.pop_back();
+  return out;
 }
 } // namespace
 

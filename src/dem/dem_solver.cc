@@ -436,3 +436,16 @@ double DEMSolver::mean_position(unsigned int axis) const
   return n > 0 ? dealii::Utilities::MPI::sum(s, comm) / n : 0.0;
 }
 } // namespace eunoe::dem
+
+namespace eunoe::dem
+{
+double DEMSolver::contact_count() const
+{
+  return dealii::Utilities::MPI::sum(contacts, comm);
+}
+
+unsigned long DEMSolver::wall_contact_count() const
+{
+  return dealii::Utilities::MPI::sum(n_wall_contacts, comm);
+}
+} // namespace eunoe::dem

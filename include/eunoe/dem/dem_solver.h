@@ -54,6 +54,9 @@ public:
   double translational_kinetic_energy() const;
   double mean_position(unsigned int axis) const;
   unsigned long lost_particles() const { return lost; }
+  /// Particle-particle and particle-wall contacts at the last force computation.
+  double contact_count() const;
+  unsigned long wall_contact_count() const;
   double rayleigh_time_step() const;
   unsigned long rebuilds() const { return n_rebuilds; }
   /// Writes a checkpoint now (after a rebuild, see checkpoint.h).
