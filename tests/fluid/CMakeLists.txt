@@ -11,3 +11,10 @@ eunoe_add_test(NAME fluid_darcy_zone SOURCES test_darcy_zone.cc LIBRARIES core f
                TIMEOUT 100)
 eunoe_add_test(NAME fluid_taylor_green SOURCES test_taylor_green.cc LIBRARIES core fluid
                TIMEOUT 100)
+eunoe_add_test(NAME fluid_ranks SOURCES test_ranks.cc LIBRARIES core fluid RANKS 2
+               TIMEOUT 100)
+eunoe_add_test(NAME fluid_bad_input SOURCES test_bad_input.cc LIBRARIES core fluid
+               TIMEOUT 60)
+if(TARGET eunoe-fluid)
+  add_dependencies(test_fluid_bad_input eunoe-fluid)
+endif()

@@ -83,10 +83,7 @@ private:
 template <int dim>
 FluidDynamicsVANS<dim>::FluidDynamicsVANS(MPI_Comm comm, const FluidParameters &parameters)
     : comm_(comm), prm_(parameters),
-      pcout_(std::cout, Utilities::MPI::this_mpi_process(comm) == 0), triangulation_(comm),
-      timer_(comm, pcout_,
-             parameters.timer.type == "none" ? TimerOutput::never : TimerOutput::summary,
-             TimerOutput::wall_times)
+      pcout_(std::cout, Utilities::MPI::this_mpi_process(comm) == 0), triangulation_(comm)
 {
   const std::string &file = prm_.file;
   const unsigned int k = prm_.fem.velocity_order;
@@ -340,9 +337,13 @@ void FluidDynamicsVANS<dim>::interpolate_void_fraction(const double t)
 template <int dim>
 void FluidDynamicsVANS<dim>::setup()
 {
-  TimerOutput::Scope scope(timer_, "setup");
   make_grid();
   setup_dofs();
+  // Created once the input has been checked: a TimerOutput destroyed by an InputError
+  // would print a warning about the uncaught exception.
+  timer_ = std::make_unique<TimerOutput>(
+      comm_, pcout_, prm_.timer.type == "none" ? TimerOutput::never : TimerOutput::summary,
+      TimerOutput::wall_times);
   time_ = 0;
   step_ = 0;
   interpolate_void_fraction(time_);
@@ -388,7 +389,7 @@ void FluidDynamicsVANS<dim>::set_particle_fluid_force(const VectorType &force,
 template <int dim>
 void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 {
-  TimerOutput::Scope scope(timer_,
+  TimerOutput::Scope scope(*timer_,
                            assemble_matrix ? "assemble jacobian" : "assemble residual");
   if (assemble_matrix)
     system_matrix_ = 0;
@@ -424,9 +425,11 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   std::vector<double> p(nq), div_u(nq), eps(nq), eps1(nq), eps2(nq), beta(nq, 0.);
   std::vector<Vector<double>> src(nq, Vector<double>(dim + 1));
 
-  std::vector<Tensor<1, dim>> phi_u(dpc), lap_phi_u(dpc), grad_phi_p(dpc), ugw(dpc);
-  std::vector<Tensor<2, dim>> grad_phi_u(dpc);
-  std::vector<double> div_phi_u(dpc), phi_p(dpc);
+  std::vector<Tensor<1, dim>> gN(dpc), lm(dpc), dr_m(dpc);
+  std::vector<double> N(dpc), lN(dpc), uN(dpc), dr_c(dpc);
+  std::vector<unsigned int> comp(dpc);
+  for (unsigned int i = 0; i < dpc; ++i)
+    comp[i] = fe_->system_to_component_index(i).first;
 
   for (const auto &cell : dof_handler_.active_cell_iterators())
   {
@@ -515,59 +518,84 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
       const double tau = gls_tau(inv_dt, u[q].norm(), h, nu);
       const double gamma = prm_.vans.grad_div ? grad_div_gamma(u[q].norm(), h, nu) : 0.;
 
+      // The shape functions are primitive: each has one non-zero component comp[i], so
+      // the vector products reduce to scalars (doc/fluid.md, "assembly").
       for (unsigned int i = 0; i < dpc; ++i)
       {
-        phi_u[i] = fv[vel].value(i, q);
-        grad_phi_u[i] = fv[vel].gradient(i, q);
-        div_phi_u[i] = trace(grad_phi_u[i]);
-        const Tensor<3, dim> hess = fv[vel].hessian(i, q);
-        for (unsigned int c = 0; c < dim; ++c)
-        {
-          double l = 0;
-          for (unsigned int d = 0; d < dim; ++d)
-            l += hess[c][d][d];
-          lap_phi_u[i][c] = l;
-        }
-        phi_p[i] = fv[pres].value(i, q);
-        grad_phi_p[i] = fv[pres].gradient(i, q);
-        ugw[i] = grad_phi_u[i] * u[q];
+        N[i] = fv.shape_value(i, q);
+        gN[i] = fv.shape_grad(i, q);
+        lN[i] = trace(fv.shape_hessian(i, q));
+        uN[i] = gN[i] * u[q];
       }
-
+      const Tensor<1, dim> m0 = e * (u_t + adv) + b * u[q] - f - s;
       for (unsigned int i = 0; i < dpc; ++i)
       {
-        double r = e * (u_t + adv) * phi_u[i] +
-                   cp * nu * scalar_product(grad_u[q], grad_phi_u[i]) -
-                   cp * p[q] * div_phi_u[i] + (b * u[q] - f - s) * phi_u[i] +
-                   tau * (r_m * ugw[i]) + gamma * r_c * div_phi_u[i] + r_c * phi_p[i] +
-                   tau * (r_m * grad_phi_p[i]);
-        if (model_a)
-          r -= p[q] * (grad_eps[q] * phi_u[i]);
+        const unsigned int a = comp[i];
+        double r;
+        if (a < dim)
+        {
+          r = m0[a] * N[i] + cp * nu * (grad_u[q][a] * gN[i]) - cp * p[q] * gN[i][a] +
+              tau * r_m[a] * uN[i] + gamma * r_c * gN[i][a];
+          if (model_a)
+            r -= p[q] * grad_eps[q][a] * N[i];
+        }
+        else
+          r = r_c * N[i] + tau * (r_m * gN[i]);
         cell_rhs(i) -= r * JxW;
       }
 
       if (!assemble_matrix)
         continue;
+      // Linearisation in the direction of shape function j (tau and gamma frozen):
+      // lm = d/du of the Galerkin momentum part, dr_m and dr_c of the strong residuals.
       for (unsigned int j = 0; j < dpc; ++j)
       {
-        // Linearisation in the direction of shape function j; tau and gamma are frozen.
-        const Tensor<1, dim> lm =
-            e * (alpha[0] * phi_u[j] + grad_u[q] * phi_u[j] + grad_phi_u[j] * u[q]) +
-            b * phi_u[j];
-        Tensor<1, dim> dr_m = lm + cp * grad_phi_p[j] - cp * nu * lap_phi_u[j];
-        if (model_a)
-          dr_m -= nu * (grad_phi_u[j] * grad_eps[q]);
-        const double dr_c = e * div_phi_u[j] + phi_u[j] * grad_eps[q];
-        for (unsigned int i = 0; i < dpc; ++i)
+        const unsigned int c = comp[j];
+        if (c < dim)
         {
-          double a =
-              lm * phi_u[i] + cp * nu * scalar_product(grad_phi_u[j], grad_phi_u[i]) -
-              cp * phi_p[j] * div_phi_u[i] + tau * (dr_m * ugw[i]) +
-              tau * (r_m * (grad_phi_u[i] * phi_u[j])) + gamma * dr_c * div_phi_u[i] +
-              dr_c * phi_p[i] + tau * (dr_m * grad_phi_p[i]);
+          Tensor<1, dim> l;
+          for (unsigned int d = 0; d < dim; ++d)
+            l[d] = e * N[j] * grad_u[q][d][c];
+          l[c] += e * (alpha[0] * N[j] + uN[j]) + b * N[j];
+          lm[j] = l;
+          dr_m[j] = l;
+          dr_m[j][c] -= cp * nu * lN[j];
           if (model_a)
-            a -= phi_p[j] * (grad_eps[q] * phi_u[i]);
-          cell_matrix(i, j) += a * JxW;
+            dr_m[j][c] -= nu * (gN[j] * grad_eps[q]);
+          dr_c[j] = e * gN[j][c] + N[j] * grad_eps[q][c];
         }
+        else
+        {
+          lm[j] = Tensor<1, dim>();
+          dr_m[j] = cp * gN[j];
+          dr_c[j] = 0;
+        }
+      }
+      for (unsigned int i = 0; i < dpc; ++i)
+      {
+        const unsigned int a = comp[i];
+        if (a < dim)
+        {
+          const double Ni = N[i], tui = tau * uN[i], gia = gamma * gN[i][a];
+          const double trm = tau * r_m[a], pe = model_a ? grad_eps[q][a] * Ni : 0.;
+          for (unsigned int j = 0; j < dpc; ++j)
+          {
+            const unsigned int c = comp[j];
+            double v = lm[j][a] * Ni + dr_m[j][a] * tui + dr_c[j] * gia;
+            if (c < dim)
+            {
+              if (c == a)
+                v += cp * nu * (gN[j] * gN[i]);
+              v += trm * N[j] * gN[i][c];
+            }
+            else
+              v -= N[j] * (cp * gN[i][a] + pe);
+            cell_matrix(i, j) += v * JxW;
+          }
+        }
+        else
+          for (unsigned int j = 0; j < dpc; ++j)
+            cell_matrix(i, j) += (dr_c[j] * N[i] + tau * (dr_m[j] * gN[i])) * JxW;
       }
     }
     cell->get_dof_indices(dof_indices);
@@ -585,7 +613,7 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 template <int dim>
 unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
 {
-  TimerOutput::Scope scope(timer_, "linear solve");
+  TimerOutput::Scope scope(*timer_, "linear solve");
   const auto &ls = prm_.linear_solver;
   const double tol =
       std::max(ls.relative_residual * system_rhs_.l2_norm(), ls.minimum_residual);
@@ -763,13 +791,13 @@ void FluidDynamicsVANS<dim>::run()
         output_results();
     }
   if (prm_.timer.type != "none")
-    timer_.print_summary();
+    timer_->print_summary();
 }
 
 template <int dim>
 void FluidDynamicsVANS<dim>::output_results()
 {
-  TimerOutput::Scope scope(timer_, "output");
+  TimerOutput::Scope scope(*timer_, "output");
   const auto &sc = prm_.simulation_control;
   if (Utilities::MPI::this_mpi_process(comm_) == 0)
     std::filesystem::create_directories(sc.output_path);

@@ -11,10 +11,10 @@ inline std::array<double, 3> bdf_coefficients(const unsigned int order, const do
                                               const double dt_old)
 {
   if (order == 0)
-    return {0., 0., 0.};
+    return {{0., 0., 0.}};
   if (order == 1)
-    return {1. / dt, -1. / dt, 0.};
-  return {1. / dt + 1. / (dt + dt_old), -(dt + dt_old) / (dt * dt_old),
-          dt / (dt_old * (dt + dt_old))};
+    return {{1. / dt, -1. / dt, 0.}};
+  return {{1. / dt + 1. / (dt + dt_old), -(dt + dt_old) / (dt * dt_old),
+           dt / (dt_old * (dt + dt_old))}};
 }
 } // namespace eunoe::fluid

@@ -163,6 +163,6 @@ private:
   unsigned int last_newton_ = 0, last_linear_ = 0;
   double last_residual_ = 0;
   bool natural_boundary_ = false;
-  mutable dealii::TimerOutput timer_;
+  std::unique_ptr<dealii::TimerOutput> timer_;
 };
 } // namespace eunoe::fluid
