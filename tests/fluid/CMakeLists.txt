@@ -18,3 +18,5 @@ eunoe_add_test(NAME fluid_bad_input SOURCES test_bad_input.cc LIBRARIES core flu
 if(TARGET eunoe-fluid)
   add_dependencies(test_fluid_bad_input eunoe-fluid)
 endif()
+eunoe_add_test(NAME fluid_appendix_b2 SOURCES test_appendix_b2.cc LIBRARIES core fluid
+               TIMEOUT 30)

@@ -341,9 +341,8 @@ void FluidDynamicsVANS<dim>::setup()
   setup_dofs();
   // Created once the input has been checked: a TimerOutput destroyed by an InputError
   // would print a warning about the uncaught exception.
-  timer_ = std::make_unique<TimerOutput>(
-      comm_, pcout_, prm_.timer.type == "none" ? TimerOutput::never : TimerOutput::summary,
-      TimerOutput::wall_times);
+  timer_ = std::make_unique<TimerOutput>(comm_, pcout_, TimerOutput::never,
+                                         TimerOutput::wall_times);
   time_ = 0;
   step_ = 0;
   interpolate_void_fraction(time_);
@@ -680,10 +679,14 @@ template <int dim>
 unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
 {
   const auto &nl = prm_.non_linear_solver;
-  assemble(false);
+  bool need_matrix = !nl.inexact || !matrix_valid_;
+  // The Jacobian assembly also gives the residual: no separate residual assembly first.
+  assemble(need_matrix);
+  if (need_matrix)
+    matrix_valid_ = true;
+  bool have_matrix = need_matrix;
   double r = system_rhs_.l2_norm();
   const double r0 = r;
-  bool need_matrix = !nl.inexact || !matrix_valid_;
   unsigned int it = 0;
   last_linear_ = 0;
   VectorType owned(owned_, comm_), trial(owned_, comm_);
@@ -691,12 +694,13 @@ unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
     pcout_ << "  Newton 0: residual " << r << std::endl;
   while (r > nl.tolerance && it < nl.max_iterations)
   {
-    if (need_matrix)
+    if (need_matrix && !have_matrix)
     {
       assemble(true);
       matrix_valid_ = true;
     }
     last_linear_ += solve_linear(need_matrix);
+    have_matrix = false;
     owned = present_solution_;
     // Backtracking on the residual norm: full steps once in the basin of convergence.
     double step = 1., r_new = r;
@@ -782,11 +786,18 @@ void FluidDynamicsVANS<dim>::run()
   else
     while (time_ < sc.time_end - 1e-9 * sc.time_step)
     {
+      Timer wall(comm_);
       advance();
+      wall.stop();
       if (step_ % sc.log_frequency == 0)
         pcout_ << "step " << step_ << " t = " << time_ << ": " << last_newton_
                << " Newton iterations, " << last_linear_ << " linear iterations, residual "
-               << last_residual_ << std::endl;
+               << last_residual_ << ", wall time " << wall.wall_time() << " s" << std::endl;
+      if (prm_.timer.type == "iteration")
+      {
+        timer_->print_summary();
+        timer_->reset();
+      }
       if (sc.output_frequency > 0 && step_ % sc.output_frequency == 0)
         output_results();
     }
