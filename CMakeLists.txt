@@ -17,6 +17,14 @@ endforeach()
 
 enable_testing()
 
+# The DEM's contact loop and the assembly loops are where the time goes: optimise them
+# fully for the machine that runs them (set OFF to build binaries for other CPUs).
+option(EUNOE_NATIVE "Compile with -O3 -march=native" ON)
+set(EUNOE_OPT_FLAGS -O3 -fno-math-errno)
+if(EUNOE_NATIVE)
+  list(APPEND EUNOE_OPT_FLAGS -march=native)
+endif()
+
 # The library, one shared library per area so that a program or test links (and a
 # developer builds) only what it needs: eunoe_core, eunoe_closures, eunoe_dem,
 # eunoe_fluid, eunoe_coupling; `eunoe` links them all. Sources: every .cc under
@@ -40,6 +48,7 @@ foreach(_area ${EUNOE_AREAS})
       endif()
     endforeach()
     deal_ii_setup_target(eunoe_${_area})
+    target_compile_options(eunoe_${_area} PRIVATE ${EUNOE_OPT_FLAGS})
     target_link_libraries(eunoe INTERFACE eunoe_${_area})
     install(TARGETS eunoe_${_area} LIBRARY DESTINATION lib)
   endif()

@@ -336,6 +336,8 @@ void DEMSolver::log_progress()
   const unsigned long n = n_global_particles();
   const double c = dealii::Utilities::MPI::sum(contacts, comm);
   const unsigned long wc = dealii::Utilities::MPI::sum(n_wall_contacts, comm);
+  const unsigned long entries =
+      dealii::Utilities::MPI::sum(static_cast<unsigned long>(pairs.size()), comm);
   const double dt = prm.simulation_control.time_step;
   const double remaining = std::max(0.0, prm.simulation_control.time_end - time()) / dt;
   const double eta = steps > 0 ? remaining * wall / steps : 0.0;
@@ -344,8 +346,9 @@ void DEMSolver::log_progress()
     std::ostringstream os;
     os << "t = " << std::setprecision(6) << time() << " s  step " << step_number
        << "  particles " << n << "  contacts " << std::llround(c) << " (+" << wc
-       << " wall)  " << std::setprecision(3) << (wall > 0 ? ps / wall : 0.0)
-       << " particle-steps/s  ETA " << std::setprecision(3) << eta << " s";
+       << " wall, " << entries << " in the lists)  " << std::setprecision(3)
+       << (wall > 0 ? ps / wall : 0.0) << " particle-steps/s  ETA " << std::setprecision(3)
+       << eta << " s";
     if (lost > 0)
       os << "  removed " << lost;
     std::cout << os.str() << std::endl;

@@ -10,17 +10,23 @@ namespace eunoe::dem
 {
 namespace
 {
-/// Rotates the stored tangential overlap into the current tangent plane (keeping its
-/// length) and advances it by v_t dt (MODELS.md).
+/// Rotates the stored tangential overlap into the current tangent plane and advances it
+/// by v_t dt (MODELS.md). The rotation is the projection onto the tangent plane followed
+/// by a rescaling to the old length; the rescaling (a square root and a division) is
+/// skipped when the normal turned by less than 1e-5 rad in the step, where it would change
+/// the length by less than 5e-11 (a settled bed: nearly every contact, every step).
 inline void advance_history(Vec3 &h, const Vec3 &n, const Vec3 &vt, double dt)
 {
+  const double hn = dot(h, n);
   const double h2 = norm2(h);
-  if (h2 > 0.0)
+  h.x -= hn * n.x;
+  h.y -= hn * n.y;
+  h.z -= hn * n.z;
+  if (hn * hn > 1e-10 * h2)
   {
-    const double hn = dot(h, n);
-    Vec3 hp = {h.x - hn * n.x, h.y - hn * n.y, h.z - hn * n.z};
-    const double hp2 = norm2(hp);
-    h = hp2 > 0.0 ? std::sqrt(h2 / hp2) * hp : Vec3();
+    const double hp2 = h2 - hn * hn;
+    const double s = hp2 > 0.0 ? std::sqrt(h2 / hp2) : 0.0;
+    h = s * h;
   }
   h.x += vt.x * dt;
   h.y += vt.y * dt;
@@ -74,8 +80,11 @@ public:
       const double vn = dot(vr, nrm);
       const Vec3 vt = {vr.x - vn * nrm.x, vr.y - vn * nrm.y, vr.z - vn * nrm.z};
       advance_history(hist[k], nrm, vt, dt);
-      const double r_eff = r[i] * r[j] / rs;
-      const double m_eff = m[i] * m[j] / (m[i] + m[j]);
+      // R* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j), with one division.
+      const double ms = m[i] + m[j];
+      const double inv_both = 1.0 / (rs * ms);
+      const double r_eff = r[i] * r[j] * ms * inv_both;
+      const double m_eff = m[i] * m[j] * rs * inv_both;
       const PairProperties &pp = props[type[i] * stride + type[j]];
       double fn;
       Vec3 ft;
