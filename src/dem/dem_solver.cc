@@ -317,14 +317,29 @@ void DEMSolver::run()
   const double dt = prm.simulation_control.time_step;
   const auto end_step =
       static_cast<unsigned long>(std::llround(prm.simulation_control.time_end / dt));
+  const unsigned long first = step_number;
+  const auto start = std::chrono::steady_clock::now();
   if (end_step > step_number)
     advance(end_step - step_number);
+  const double loop = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                          .count();
+  const unsigned long n = n_global_particles();
+  const double ke = translational_kinetic_energy(), ke_all = kinetic_energy();
+  const double mean[3] = {mean_position(0), mean_position(1), mean_position(2)};
   if (rank == 0)
-    std::cout << "Finished at t = " << time() << " s: " << n_global_particles()
-              << " particles, " << lost << " removed (left the domain), " << n_rebuilds
-              << " neighbour-list rebuilds\n";
-  else
-    n_global_particles();
+  {
+    std::ostringstream os;
+    os << "Finished at t = " << time() << " s: " << n << " particles, " << lost
+       << " removed (left the domain), " << n_rebuilds << " neighbour-list rebuilds\n"
+       << "Time loop: " << std::setprecision(6) << loop << " s for " << step_number - first
+       << " steps, " << std::setprecision(4)
+       << (loop > 0 ? static_cast<double>(n) * (step_number - first) / loop : 0.0)
+       << " particle-steps/s\n"
+       << "Kinetic energy: " << std::setprecision(6) << ke << " J translational, " << ke_all
+       << " J with rotation; mean position (" << std::setprecision(9) << mean[0] << ", "
+       << mean[1] << ", " << mean[2] << ") m\n";
+    std::cout << os.str() << std::flush;
+  }
 }
 
 void DEMSolver::log_progress()

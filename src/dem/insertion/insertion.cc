@@ -89,6 +89,8 @@ public:
        << n_axis[1] << " x " << n_axis[2] << " (" << capacity() << " sites, spacing "
        << spacing << " m), " << ins.inserted_per_step << " every " << ins.frequency
        << " steps";
+    if (ins.inserted_per_step > capacity())
+      os << " (WARNING: only " << capacity() << " fit in the box per insertion)";
     return os.str();
   }
 
