@@ -364,10 +364,13 @@ void FluidDynamicsVANS<dim>::setup()
 }
 
 template <int dim>
-void FluidDynamicsVANS<dim>::set_void_fraction(const VectorType &eps)
+void FluidDynamicsVANS<dim>::set_void_fraction(const VectorType &eps, const bool initial)
 {
   eps_next_ = eps;
   eps_pending_ = true;
+  if (initial)
+    for (auto &level : eps_)
+      level = eps_next_;
 }
 
 template <int dim>

@@ -78,7 +78,10 @@ public:
   const dealii::DoFHandler<dim> &force_dof_handler() const { return force_dof_; }
   /// eps at the next time level; it is used until the next call and replaces the
   /// void fraction function from then on.
-  void set_void_fraction(const VectorType &eps);
+  /// With @p initial = true it also becomes the void fraction of the present and past time
+  /// levels (call it so once after setup(), before the first advance(), so that the first
+  /// d eps/dt does not see a jump from the parameter file's function).
+  void set_void_fraction(const VectorType &eps, bool initial = false);
   /// F_pf / V = beta u - force (per unit volume, dynamic units); beta may be null (0).
   void set_particle_fluid_force(const VectorType &force, const VectorType *beta);
   /// Velocity, pressure gradient (Pa/m) and vorticity at @p unit_points of a locally
