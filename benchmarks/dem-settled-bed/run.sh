@@ -13,7 +13,8 @@ repo="$(cd "$here/../.." && pwd)"
 nsteps="${1:-20000}"; shift || true
 ranks_list=("${@:-1 2}"); ranks_list=(${ranks_list[*]})
 work="${BENCH_WORK:-$(mktemp -d /tmp/eunoe-dem-bench.XXXXXX)}"
-[[ -x "$repo/build/bin/eunoe-particles" ]] || (cd "$repo" && bash scripts/build.sh eunoe-particles)
+export EUNOE_PARTICLES="${EUNOE_PARTICLES:-$repo/build/bin/eunoe-particles}"
+[[ -x "$EUNOE_PARTICLES" ]] || (cd "$repo" && bash scripts/build.sh eunoe-particles)
 summary=""; rows=""; ok=1
 for r in "${ranks_list[@]}"; do
   lig=$(bash "$here/liggghts.sh" "$r" "$nsteps" "$work/liggghts-$r")
@@ -31,7 +32,7 @@ print(f'{dx*1e3:.4f}')")
   echo "ranks=$r: same bed at rest: $same_bed (mean height differs by $dx_mm mm)"
   [[ "$same_bed" == yes ]] || ok=0
   summary="$summary ranks=$r ratio=$ratio"
-  rows="$rows| $(date -u +%Y-%m-%d) | $(hostname) ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)) | $(cd "$repo" && git rev-parse --short HEAD) | $r | $nsteps | $(get "$eun" loop_time_s) | $te | $(get "$lig" loop_time_s) | $tl | $ratio | $same_bed ($dx_mm mm) |
+  rows="$rows| $(date -u +%Y-%m-%d) | $(hostname) ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)) | $(cd "$repo" && git rev-parse --short HEAD)$(cd "$repo" && git diff --quiet HEAD -- src include || echo "+local") | $r | $nsteps | $(get "$eun" loop_time_s) | $te | $(get "$lig" loop_time_s) | $tl | $ratio | $same_bed ($dx_mm mm) |
 "
 done
 results="$repo/benchmarks/RESULTS.md"
