@@ -87,7 +87,9 @@ bool run_case(const unsigned int degree, const std::string &model,
               << ": |u - u_h| = " << err.first << ", |p - p_h| = " << err.second
               << std::endl;
   }
-  const double need_u = degree == 1 ? 1.9 : 2.9, need_p = degree == 1 ? 1.4 : 0;
+  // Q2: the issue asks only for the velocity; the pressure (order 2 expected) is held
+  // to >= 1.8 so that a loss of consistency in the stabilisation would show.
+  const double need_u = degree == 1 ? 1.9 : 2.9, need_p = degree == 1 ? 1.4 : 1.8;
   for (unsigned int i = 1; i < h.size(); ++i)
     std::cout << "  order between h = " << h[i - 1] << " and " << h[i] << ": velocity "
               << std::log(eu[i - 1] / eu[i]) / std::log(h[i - 1] / h[i]) << ", pressure "

@@ -630,6 +630,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
   {
     if (new_matrix || !preconditioner_)
     {
+      TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
       if (ls.preconditioner == "amg")
       {
         TrilinosWrappers::PreconditionAMG::AdditionalData data;

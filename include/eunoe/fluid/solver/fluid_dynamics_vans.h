@@ -86,7 +86,8 @@ public:
   void set_particle_fluid_force(const VectorType &force, const VectorType *beta);
   /// Velocity, pressure gradient (Pa/m) and vorticity at @p unit_points of a locally
   /// owned @p cell (of the triangulation). In 2D the vorticity is (0, 0)-padded: its
-  /// scalar value is in component 0.
+  /// scalar value is in component 0. It builds an FEValues for the given points: call it
+  /// once per cell with all the particles of that cell.
   void evaluate(const typename dealii::Triangulation<dim>::active_cell_iterator &cell,
                 const std::vector<dealii::Point<dim>> &unit_points,
                 std::vector<dealii::Tensor<1, dim>> &velocity,
