@@ -20,3 +20,5 @@ if(TARGET eunoe-fluid)
 endif()
 eunoe_add_test(NAME fluid_appendix_b2 SOURCES test_appendix_b2.cc LIBRARIES core fluid
                TIMEOUT 30)
+eunoe_add_test(NAME fluid_void_fraction_file SOURCES test_void_fraction_file.cc
+               LIBRARIES core fluid TIMEOUT 30)

@@ -27,7 +27,6 @@ void FunctionEntry::parse_parameters(dealii::ParameterHandler &prm)
   expression = prm.get("Function expression");
   constants = prm.get("Function constants");
   variables = prm.get("Variable names");
-  given = true;
 }
 
 template <int dim>

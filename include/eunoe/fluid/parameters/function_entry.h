@@ -17,7 +17,6 @@ struct FunctionEntry
   std::string expression = "0";
   std::string constants;
   std::string variables;
-  bool given = false; ///< the expression differs from the declared default
 
   /// Declares the keys in the current subsection of @p prm.
   static void declare_parameters(dealii::ParameterHandler &prm,
