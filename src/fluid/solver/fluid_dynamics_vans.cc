@@ -765,7 +765,12 @@ unsigned int FluidDynamicsVANS<dim>::advance()
     interpolate_void_fraction(time_);
   if (steady)
     ++step_;
-  make_constraints(nonzero_constraints_, time_, false);
+  {
+    // The inhomogeneous constraints change only through time-dependent inlet functions.
+    TimerOutput::Scope scope(*timer_, "constraints");
+    if (!boundary_functions_.empty())
+      make_constraints(nonzero_constraints_, time_, false);
+  }
   VectorType owned(owned_, comm_);
   owned = present_solution_;
   nonzero_constraints_.distribute(owned);
