@@ -4,21 +4,20 @@
 // unknowns u (m/s) and the kinematic pressure p (m^2/s^2), on a
 // parallel::distributed::Triangulation. Weak forms and solvers: doc/fluid.md.
 //
-// Use by itself (eunoe-fluid):  setup(); run();
+// Use by itself (eunoe-fluid): setup(); run();
 // Use by the coupling (CFD-DEM), which drives the time loop step by step:
-//   setup();                                  // mesh, dofs, initial condition, eps(t0)
-//   loop:
-//     set_void_fraction(eps);                 // eps at t_{n+1} on
-//     void_fraction_dof_handler() set_particle_fluid_force(f, beta);      // F_pf/V = beta
-//     u - f on the same Q_k space:
-//                                             //   beta (kg/m^3/s) implicit, f (N/m^3)
-//                                             explicit
-//     advance();                              // one BDF step (or the steady solve)
-//     evaluate(cell, unit_points, ...)        // u, grad p, curl u at particle positions
-//     if (output due) output_results();
-// The force and eps vectors are distributed vectors on void_fraction_dof_handler()
-// (scalar FE_Q(k), k the velocity order) and force_dof_handler() (FESystem of dim FE_Q(k));
-// create them with locally_owned_dofs() of those handlers (no ghosts needed).
+//   setup()                        mesh, dofs, initial condition, eps(t0)
+//   then at each step:
+//   set_void_fraction(eps)         eps at t_{n+1}, on void_fraction_dof_handler()
+//   set_particle_fluid_force(f, b) F_pf / V = b u - f: b (kg/m^3/s) implicit,
+//                                  f (N/m^3) explicit, on force_dof_handler() and
+//                                  void_fraction_dof_handler()
+//   advance()                      one BDF step (or the steady solve)
+//   evaluate(cell, points, ...)    u, grad p, curl u at the particles of a cell
+//   output_results()               when output is due
+// The eps, b and f vectors are distributed vectors on void_fraction_dof_handler()
+// (scalar FE_Q(k), k the velocity order) and force_dof_handler() (FESystem of dim
+// FE_Q(k)); create them with locally_owned_dofs() of those handlers (no ghosts needed).
 
 #include <eunoe/fluid/parameters/fluid_parameters.h>
 
