@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace eunoe::dem
@@ -107,6 +108,12 @@ void DEMSolver::setup()
   if (rank == 0)
     core::create_directories(prm.simulation_control.output_path);
 
+  if (prm.timer.type != "none")
+  {
+    timer_stream.set_condition(rank == 0);
+    timer = std::make_unique<dealii::TimerOutput>(
+        comm, timer_stream, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+  }
   print_summary();
   if (rank == 0 && ratio > 0.2)
     std::cout << "WARNING: the time step is " << std::setprecision(3) << 100 * ratio
@@ -284,30 +291,61 @@ void DEMSolver::advance(unsigned long n_steps)
   const double dt = sc.time_step;
   const bool constant_search = prm.model.contact_detection.method == "constant";
   const unsigned int search_freq = prm.model.contact_detection.frequency;
+  // A section of the step, timed when subsection timer asks for it.
+  auto section = [this](const char *name)
+  {
+    return timer ? std::make_optional<dealii::TimerOutput::Scope>(*timer, name)
+                 : std::nullopt;
+  };
   for (unsigned long s = 0; s < n_steps; ++s)
   {
-    integrator->before_forces(p, dt);
-    if (!need_rebuild)
-      need_rebuild = constant_search ? step_number % search_freq == 0
-                                     : displacement_exceeds_half_skin();
-    if (need_rebuild)
-      rebuild();
-    else
-      decomposition.update_ghosts(p);
-    compute_forces(dt);
-    integrator->after_forces(p, dt);
+    {
+      const auto t = section("integration");
+      integrator->before_forces(p, dt);
+    }
+    {
+      const auto t = section("contact search and ghosts");
+      if (!need_rebuild)
+        need_rebuild = constant_search ? step_number % search_freq == 0
+                                       : displacement_exceeds_half_skin();
+      if (need_rebuild)
+        rebuild();
+      else
+        decomposition.update_ghosts(p);
+    }
+    {
+      const auto t = section("contact forces");
+      compute_forces(dt);
+    }
+    {
+      const auto t = section("integration");
+      integrator->after_forces(p, dt);
+    }
     ++step_number;
     log_particle_steps += p.n_owned;
     walls.update_activity(time());
     if (!insertion->finished(inserted) && insertion->is_insertion_step(step_number))
+    {
+      const auto t = section("insertion");
       insert_particles();
+    }
     schedule_load_balancing();
     if (step_number % sc.log_frequency == 0)
+    {
       log_progress();
+      if (timer && prm.timer.type == "iteration")
+        timer->print_summary();
+    }
     if (sc.output_frequency > 0 && step_number % sc.output_frequency == 0)
+    {
+      const auto t = section("output");
       output.write(p, time());
+    }
     if (prm.restart.checkpoint && step_number % prm.restart.frequency == 0)
+    {
+      const auto t = section("checkpoint");
       checkpoint();
+    }
   }
 }
 
@@ -321,8 +359,8 @@ void DEMSolver::run()
   const auto start = std::chrono::steady_clock::now();
   if (end_step > step_number)
     advance(end_step - step_number);
-  const double loop = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                          .count();
+  const double loop =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const unsigned long n = n_global_particles();
   const double ke = translational_kinetic_energy(), ke_all = kinetic_energy();
   const double mean[3] = {mean_position(0), mean_position(1), mean_position(2)};
@@ -340,6 +378,8 @@ void DEMSolver::run()
        << mean[1] << ", " << mean[2] << ") m\n";
     std::cout << os.str() << std::flush;
   }
+  if (timer)
+    timer->print_summary();
 }
 
 void DEMSolver::log_progress()

@@ -1,7 +1,7 @@
 # DEM tests (issue 2). Each asserts a physical fact; see the comment at the top of each file.
 foreach(_t collision_liggghts hertz_elastic_collision sphere_static_overlap
            sphere_sliding_rolling floating_wall insertion restart appendix_b1_first_batch
-           gmsh_mesh)
+           gmsh_mesh particle_types)
   eunoe_add_test(NAME dem_${_t} SOURCES ${_t}.cc LIBRARIES core dem)
 endforeach()
 eunoe_add_test(NAME dem_mpi_packing SOURCES mpi_packing.cc LIBRARIES core dem RANKS 2)

@@ -13,6 +13,8 @@
 #include <eunoe/dem/parallel/slab_decomposition.h>
 #include <eunoe/dem/walls/wall_set.h>
 
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 
 #include <chrono>
@@ -91,6 +93,10 @@ private:
   double contacts = 0;
   unsigned long n_wall_contacts = 0;
   std::function<void(ParticleStorage &, double)> external_forces;
+  /// subsection timer: wall time per part of the step (type iteration: at every log
+  /// line; end: once at the end; none: not measured).
+  dealii::ConditionalOStream timer_stream{std::cout, false};
+  std::unique_ptr<dealii::TimerOutput> timer;
   std::chrono::steady_clock::time_point log_clock;
   unsigned long log_step = 0;
   double log_particle_steps = 0;
