@@ -7,7 +7,8 @@ SUDO=""
 if [ "$(id -u)" != "0" ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 pkgs=(libdeal.ii-dev libeigen3-dev cmake make g++ numdiff openmpi-bin libopenmpi-dev
-      python3 python3-pip python3-venv)
+      python3 python3-pip python3-venv
+      libgl1 libxrender1) # the last two: VTK (pyvista) needs them to import
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
