@@ -13,6 +13,7 @@ function(eunoe_add_test)
     target_link_libraries(test_${T_NAME} eunoe_${_a})
   endforeach()
   deal_ii_setup_target(test_${T_NAME})
+  target_compile_options(test_${T_NAME} PRIVATE ${EUNOE_OPT_FLAGS})
   if(T_RANKS AND T_RANKS GREATER 1)
     add_test(NAME ${T_NAME}
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${T_RANKS}

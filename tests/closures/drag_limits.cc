@@ -15,6 +15,7 @@
 #include "check.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -90,9 +91,13 @@ int main()
     worst = std::max(worst,
                      std::abs(beta[i] - RongDrag::beta(eps[i], slip[i], dia[i], rho, mu)) /
                          RongDrag::beta(eps[i], slip[i], dia[i], rho, mu));
-  check_true("batched rong equals the inline law (max rel. diff " + std::to_string(worst) +
-                 ")",
-             worst == 0.0);
+  // Equal to round-off: the library and this test may be compiled with different
+  // floating-point contraction (-march=native gives fused multiply-adds).
+  char worst_text[32];
+  std::snprintf(worst_text, sizeof(worst_text), "%.3g", worst);
+  check_true(std::string("batched rong equals the inline law (max rel. diff ") + worst_text +
+                 ", tolerance 1e-13)",
+             worst <= 1e-13);
 
   // Factory: the five prm names, each creating the law of that name; others refused.
   const std::vector<std::string> names = {"rong", "difelice", "beetstra", "gidaspow",

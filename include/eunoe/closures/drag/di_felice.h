@@ -23,11 +23,9 @@ struct DiFeliceDrag
   static double beta(const double eps, const double slip, const double d,
                      const double rho_f, const double mu) noexcept
   {
-    if (slip <= 0.0)
-      return 0.0;
-    const double re = particle_reynolds(eps, slip, d, rho_f, mu);
-    return 0.5 * dalla_valle_drag_coefficient(re) * rho_f * sphere_cross_section(d) * slip *
-           std::pow(eps, 2.0 - di_felice_exponent(re));
+    return dalla_valle_voidage_beta(eps, slip, d, rho_f, mu,
+                                    [](double, double re) noexcept
+                                    { return di_felice_exponent(re); });
   }
 };
 } // namespace eunoe::closures

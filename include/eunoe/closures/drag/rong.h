@@ -23,11 +23,9 @@ struct RongDrag
   static double beta(const double eps, const double slip, const double d,
                      const double rho_f, const double mu) noexcept
   {
-    if (slip <= 0.0)
-      return 0.0;
-    const double re = particle_reynolds(eps, slip, d, rho_f, mu);
-    return 0.5 * dalla_valle_drag_coefficient(re) * rho_f * sphere_cross_section(d) * slip *
-           std::pow(eps, 2.0 - rong_exponent(eps, re));
+    return dalla_valle_voidage_beta(eps, slip, d, rho_f, mu,
+                                    [](double e, double re) noexcept
+                                    { return rong_exponent(e, re); });
   }
 };
 } // namespace eunoe::closures
