@@ -15,7 +15,15 @@ int main(int argc, char **argv)
       env_dir("EUNOE_SHARED_DIR") + "/reference/prm/thesis-B1-dem-packing-alumina.prm";
   dealii::ParameterHandler handler;
   DEMParameters::declare_parameters(handler);
-  eunoe::core::parse_parameter_file(handler, file);
+  try
+  {
+    eunoe::core::parse_parameter_file(handler, file);
+  }
+  catch (const std::exception &e)
+  {
+    std::cout << "FAIL the Appendix B.1 file must parse unchanged: " << e.what() << std::endl;
+    return 1;
+  }
   handler.enter_subsection("simulation control");
   handler.set("time end", "0.0001"); // 20 steps of 5e-6 s; nothing else changed
   handler.set("output path", "./output-b1/");
