@@ -54,7 +54,13 @@ void parse_parameter_string(dealii::ParameterHandler &prm, const std::string &te
   }
   catch (const dealii::ExceptionBase &e)
   {
-    throw InputError(name + ": " + user_message(e));
+    std::string msg = user_message(e);
+    // deal.II names the unknown key but not what is allowed instead.
+    if (msg.find("No entry with name") != std::string::npos ||
+        msg.find("no subsection") != std::string::npos ||
+        msg.find("There is no subsection") != std::string::npos)
+      msg += " (allowed: the sections and keys that --print-parameters lists)";
+    throw InputError(name + ": " + msg);
   }
 }
 
