@@ -92,7 +92,6 @@ void DEMSolver::setup()
     lo[d] = box.lower_bound(d);
     hi[d] = box.upper_bound(d);
   }
-  lo[0] = dealii::Utilities::MPI::min(lo[0], comm);
   unsigned int axis = 0;
   for (unsigned int d = 0; d < 3; ++d)
   {
@@ -436,18 +435,16 @@ void DEMSolver::restart_from(const std::string &file)
   records = RecordTable();
   // Read with the saved cuts when the rank count is the same, so that every rank gets
   // back exactly its particles in their order; otherwise rebalance afterwards.
-  CheckpointHeader h;
-  {
-    ParticleStorage probe;
-    RecordTable probe_rec;
-    h = read_checkpoint(file, probe, probe_rec, [](const Vec3 &) { return false; });
-  }
-  const bool same_ranks = h.cuts.size() == decomposition.n_ranks() + 1;
-  if (same_ranks)
-    decomposition.set_cuts(h.cuts);
-  read_checkpoint(file, p, records,
-                  [&](const Vec3 &x)
-                  { return decomposition.owner(x) == decomposition.rank(); });
+  bool same_ranks = false;
+  const CheckpointHeader h = read_checkpoint(
+      file, p, records,
+      [&](const Vec3 &x) { return decomposition.owner(x) == decomposition.rank(); },
+      [&](const CheckpointHeader &header)
+      {
+        same_ranks = header.cuts.size() == decomposition.n_ranks() + 1;
+        if (same_ranks)
+          decomposition.set_cuts(header.cuts);
+      });
   step_number = h.step;
   next_id = h.next_id;
   inserted = h.inserted;

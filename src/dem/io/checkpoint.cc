@@ -93,9 +93,10 @@ void write_checkpoint(MPI_Comm comm, const std::string &file, const CheckpointHe
   core::write_file_atomically(file, s);
 }
 
-CheckpointHeader read_checkpoint(const std::string &file, ParticleStorage &p,
-                                 RecordTable &records,
-                                 const std::function<bool(const Vec3 &)> &keep)
+CheckpointHeader
+read_checkpoint(const std::string &file, ParticleStorage &p, RecordTable &records,
+                const std::function<bool(const Vec3 &)> &keep,
+                const std::function<void(const CheckpointHeader &)> &on_header)
 {
   std::ifstream in(file, std::ios::binary);
   if (!in)
@@ -133,6 +134,8 @@ CheckpointHeader read_checkpoint(const std::string &file, ParticleStorage &p,
   const auto n_doubles = r.get<std::uint64_t>();
   if (r.at + n_doubles * sizeof(double) != s.size())
     throw std::runtime_error("checkpoint '" + file + "' is truncated or corrupt");
+  if (on_header)
+    on_header(h);
   std::vector<double> all(n_doubles);
   std::memcpy(all.data(), s.data() + r.at, n_doubles * sizeof(double));
   std::uint64_t seen = 0;

@@ -37,8 +37,11 @@ void write_checkpoint(MPI_Comm comm, const std::string &file,
                       const RecordTable &records);
 
 /// Reads @p file; appends to @p p (and @p records) the particles for which @p keep(x)
-/// is true. Throws std::runtime_error naming the file if it is missing or corrupt.
-CheckpointHeader read_checkpoint(const std::string &file, ParticleStorage &p,
-                                 RecordTable &records,
-                                 const std::function<bool(const Vec3 &)> &keep);
+/// is true. @p on_header, if given, sees the header before any particle is kept (the
+/// solver takes the saved slab cuts from it). Throws std::runtime_error naming the file
+/// if it is missing or corrupt.
+CheckpointHeader
+read_checkpoint(const std::string &file, ParticleStorage &p, RecordTable &records,
+                const std::function<bool(const Vec3 &)> &keep,
+                const std::function<void(const CheckpointHeader &)> &on_header = {});
 } // namespace eunoe::dem
