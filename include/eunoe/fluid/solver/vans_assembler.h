@@ -1,0 +1,115 @@
+#pragma once
+// VANSAssembler: the residual and Jacobian of the stabilised Qk-Qk VANS equations
+// (doc/fluid.md, "Weak form"; thesis Eq. 2.84-2.88) over the locally owned cells.
+//
+// Performance by design (DEVELOPERS.md): the mesh does not move, so everything geometric
+// is computed once in reinit() and kept in contiguous arrays per cell: JxW, the real
+// gradients and Laplacians of the scalar shape functions (the FESystem is k scalar
+// FE_Q(k) copies, so one set serves every component, the void fraction and the
+// force), the quadrature points and the positions of each cell's unknowns in the ghosted
+// vectors, in the owned residual and in the CSR arrays of the Trilinos matrix. An
+// assembly is then a gather, a dense kernel on (component, shape) blocks and a scatter
+// with no FEValues, no map lookup and no allocation. Cells with a constrained or
+// off-rank unknown go through AffineConstraints::distribute_local_to_global.
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace eunoe::fluid
+{
+template <int dim>
+class VANSAssembler
+{
+public:
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+  /// What one assembly needs besides the geometry. Vectors are ghosted (they must have
+  /// the layout of the samples given to reinit()); the pointers may be null where unused.
+  struct Input
+  {
+    const VectorType *solution = nullptr;                 ///< u, p at the Newton iterate
+    std::array<const VectorType *, 2> old = {};           ///< u_n, u_{n-1}
+    std::array<const VectorType *, 3> eps = {};           ///< eps_{n+1}, eps_n, eps_{n-1}
+    const VectorType *beta = nullptr;                     ///< nodal beta (kg/m^3/s), or
+    const dealii::Function<dim> *beta_function = nullptr; ///< beta(x)
+    const VectorType *force = nullptr;                    ///< explicit force (N/m^3)
+    const dealii::Function<dim> *source = nullptr;        ///< dim+1: momentum, mass source
+    unsigned int bdf_order = 1;                           ///< 0: steady
+    std::array<double, 3> alpha = {{0., 0., 0.}};         ///< BDF coefficients
+    double inverse_dt = 0;                                ///< 0: steady (tau without 1/dt)
+    double nu = 0, inverse_density = 1;
+    bool model_a = true, grad_div = false, eps_time_derivative = false;
+  };
+
+  /// Computes the geometric data of the locally owned cells. @p solution_sample,
+  /// @p eps_sample and @p force_sample are ghosted vectors of the three DoFHandlers
+  /// (their layout is recorded); @p matrix the Jacobian's (already initialised) matrix,
+  /// @p residual_sample an owned vector of the system.
+  void reinit(const dealii::Mapping<dim> &mapping, const dealii::DoFHandler<dim> &system,
+              const dealii::DoFHandler<dim> &eps_dof,
+              const dealii::DoFHandler<dim> &force_dof,
+              const dealii::AffineConstraints<double> &constraints,
+              const VectorType &solution_sample, const VectorType &eps_sample,
+              const VectorType &force_sample, const VectorType &residual_sample,
+              const dealii::TrilinosWrappers::SparseMatrix &matrix);
+
+  /// Adds minus the residual into @p residual and, if @p matrix is non-null, the Jacobian
+  /// (tau and gamma frozen) into @p matrix; if @p schur is non-null also the
+  /// pressure-Poisson operator S~ (block_schur_preconditioner.h) with @p schur_constraints.
+  /// The targets must be zeroed by the caller and compressed after.
+  void assemble(const Input &in, VectorType &residual,
+                dealii::TrilinosWrappers::SparseMatrix *matrix,
+                dealii::TrilinosWrappers::SparseMatrix *schur,
+                const dealii::AffineConstraints<double> *schur_constraints);
+
+  unsigned int n_cells() const { return n_cells_; }
+  /// Cells assembled through the constraint-aware path (constrained or off-rank unknowns).
+  unsigned int n_constrained_cells() const { return n_slow_; }
+
+private:
+  void cell_kernel(unsigned int cell, const Input &in, bool matrix, bool schur);
+  void scatter_slow(unsigned int cell, bool matrix, VectorType &residual,
+                    dealii::TrilinosWrappers::SparseMatrix *A);
+
+  const dealii::AffineConstraints<double> *constraints_ = nullptr;
+  unsigned int n_ = 0, nq_ = 0, nd_ = 0, n_cells_ = 0, n_slow_ = 0;
+  std::vector<double> shape_;              ///< N_s at q: [q][s] (the same on every cell)
+  std::vector<double> grad_;               ///< [cell][q][d][s]
+  std::vector<double> lap_;                ///< [cell][q][s]
+  std::vector<double> jxw_;                ///< [cell][q]
+  std::vector<double> h_;                  ///< [cell], the equivalent diameter
+  std::vector<dealii::Point<dim>> points_; ///< [cell][q]
+  std::vector<int> sol_lid_;   ///< [cell][c * n + s], in the ghosted system vectors
+  std::vector<int> eps_lid_;   ///< [cell][s]
+  std::vector<int> force_lid_; ///< [cell][c * n + s]
+  std::vector<int> rhs_pos_;   ///< [cell][c * n + s] in the owned residual (fast cells)
+  std::vector<std::int32_t> csr_pos_; ///< [fast cell][I * nd + J] in the CSR values
+  std::vector<int> fast_index_;       ///< [cell]: row of csr_pos_, or -1 (constraint path)
+  std::vector<dealii::types::global_dof_index> dofs_; ///< [cell][FE local index]
+  std::vector<unsigned int> perm_;                    ///< (c * n + s) -> FE local index
+
+  // Scratch of one cell (sized in reinit): nodal values and the local system in
+  // (component, shape) order.
+  std::vector<double> x_, x1_, x2_, e_, e1_, e2_, b_, f_;
+  std::vector<double> K_, R_, Ks_;
+  std::vector<double> t_diag_, t_lap_, t_uN_, t_D_, t_S_, t_W_, t_dot_, t_Nw_, t_dmL_;
+  std::vector<double> q_beta_;
+  std::vector<dealii::Vector<double>> q_source_;
+  std::vector<dealii::Point<dim>> q_points_;
+  dealii::FullMatrix<double> cell_matrix_, schur_matrix_;
+  dealii::Vector<double> cell_rhs_;
+  std::vector<dealii::types::global_dof_index> cell_dofs_, pressure_dofs_;
+};
+} // namespace eunoe::fluid

@@ -1,0 +1,601 @@
+#include <eunoe/fluid/solver/stabilization.h>
+#include <eunoe/fluid/solver/vans_assembler.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <Epetra_CrsMatrix.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace eunoe::fluid
+{
+using namespace dealii;
+
+namespace
+{
+int local_id(const Epetra_BlockMap &map, const types::global_dof_index g)
+{
+  return map.LID(static_cast<TrilinosWrappers::types::int_type>(g));
+}
+
+/// The CSR arrays of a Trilinos matrix whose storage is optimised (one values array).
+bool csr_arrays(const TrilinosWrappers::SparseMatrix &m, int *&offsets, int *&indices,
+                double *&values)
+{
+  // ExtractCrsDataPointers is const in Epetra and hands out the matrix's own arrays.
+  return m.trilinos_matrix().ExtractCrsDataPointers(offsets, indices, values) == 0;
+}
+} // namespace
+
+template <int dim>
+void VANSAssembler<dim>::reinit(
+    const Mapping<dim> &mapping, const DoFHandler<dim> &system,
+    const DoFHandler<dim> &eps_dof, const DoFHandler<dim> &force_dof,
+    const AffineConstraints<double> &constraints, const VectorType &solution_sample,
+    const VectorType &eps_sample, const VectorType &force_sample,
+    const VectorType &residual_sample, const TrilinosWrappers::SparseMatrix &matrix)
+{
+  constraints_ = &constraints;
+  const FiniteElement<dim> &fe = system.get_fe();
+  const FiniteElement<dim> &scalar = eps_dof.get_fe();
+  const FiniteElement<dim> &ffe = force_dof.get_fe();
+  n_ = scalar.n_dofs_per_cell();
+  nd_ = (dim + 1) * n_;
+  AssertThrow(
+      fe.n_dofs_per_cell() == nd_ && ffe.n_dofs_per_cell() == dim * n_,
+      ExcMessage("VANSAssembler: the system must be dim+1 copies of the scalar FE"));
+  const QGauss<dim> quadrature(scalar.degree + 1);
+  nq_ = quadrature.size();
+  const unsigned int n = n_, nd = nd_, nq = nq_;
+
+  perm_.assign(nd, 0);
+  for (unsigned int i = 0; i < nd; ++i)
+  {
+    const auto cs = fe.system_to_component_index(i);
+    perm_[cs.first * n + cs.second] = i;
+  }
+  std::vector<unsigned int> fperm(dim * n);
+  for (unsigned int i = 0; i < dim * n; ++i)
+  {
+    const auto cs = ffe.system_to_component_index(i);
+    fperm[cs.first * n + cs.second] = i;
+  }
+
+  n_cells_ = 0;
+  for (const auto &cell : system.active_cell_iterators())
+    if (cell->is_locally_owned())
+      ++n_cells_;
+  const std::size_t nc = n_cells_;
+  shape_.resize(nq * n);
+  for (unsigned int q = 0; q < nq; ++q)
+    for (unsigned int s = 0; s < n; ++s)
+      shape_[q * n + s] = scalar.shape_value(s, quadrature.point(q));
+  grad_.assign(nc * nq * dim * n, 0.);
+  lap_.assign(nc * nq * n, 0.);
+  jxw_.assign(nc * nq, 0.);
+  h_.assign(nc, 0.);
+  points_.resize(nc * nq);
+  sol_lid_.assign(nc * nd, -1);
+  eps_lid_.assign(nc * n, -1);
+  force_lid_.assign(nc * dim * n, -1);
+  rhs_pos_.assign(nc * nd, -1);
+  fast_index_.assign(nc, -1);
+  dofs_.resize(nc * nd);
+
+  const Epetra_BlockMap &sol_map = solution_sample.trilinos_vector().Map();
+  const Epetra_BlockMap &eps_map = eps_sample.trilinos_vector().Map();
+  const Epetra_BlockMap &force_map = force_sample.trilinos_vector().Map();
+  const Epetra_BlockMap &rhs_map = residual_sample.trilinos_vector().Map();
+  const IndexSet &owned = residual_sample.locally_owned_elements();
+  int *offsets = nullptr, *indices = nullptr;
+  double *values = nullptr;
+  // The direct CSR scatter keeps 4 bytes per entry of each cell's local matrix; beyond
+  // 32 unknowns per cell (Q2 in 3D) the constraint-aware path is used everywhere.
+  const bool csr = nd <= 32 && csr_arrays(matrix, offsets, indices, values);
+  const Epetra_CrsMatrix &A = matrix.trilinos_matrix();
+
+  FEValues<dim> fv(mapping, scalar, quadrature,
+                   update_gradients | update_hessians | update_JxW_values |
+                       update_quadrature_points);
+  std::vector<types::global_dof_index> dofs(nd), edofs(n), fdofs(dim * n);
+  unsigned int c = 0, n_fast = 0;
+  csr_pos_.clear();
+  n_slow_ = 0;
+  for (const auto &cell : system.active_cell_iterators())
+  {
+    if (!cell->is_locally_owned())
+      continue;
+    const typename DoFHandler<dim>::active_cell_iterator ecell(
+        &system.get_triangulation(), cell->level(), cell->index(), &eps_dof);
+    const typename DoFHandler<dim>::active_cell_iterator fcell(
+        &system.get_triangulation(), cell->level(), cell->index(), &force_dof);
+    fv.reinit(ecell);
+    for (unsigned int q = 0; q < nq; ++q)
+    {
+      jxw_[c * nq + q] = fv.JxW(q);
+      points_[c * nq + q] = fv.quadrature_point(q);
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        const Tensor<1, dim> g = fv.shape_grad(s, q);
+        for (unsigned int d = 0; d < dim; ++d)
+          grad_[((c * nq + q) * dim + d) * n + s] = g[d];
+        lap_[(c * nq + q) * n + s] = trace(fv.shape_hessian(s, q));
+      }
+    }
+    h_[c] = equivalent_diameter<dim>(cell->measure());
+    cell->get_dof_indices(dofs);
+    ecell->get_dof_indices(edofs);
+    fcell->get_dof_indices(fdofs);
+    bool fast = csr;
+    for (unsigned int i = 0; i < nd; ++i)
+    {
+      const types::global_dof_index g = dofs[perm_[i]];
+      dofs_[c * nd + perm_[i]] = g;
+      sol_lid_[c * nd + i] = local_id(sol_map, g);
+      if (owned.is_element(g) && !constraints.is_constrained(g))
+        rhs_pos_[c * nd + i] = local_id(rhs_map, g);
+      else
+        fast = false;
+    }
+    for (unsigned int s = 0; s < n; ++s)
+      eps_lid_[c * n + s] = local_id(eps_map, edofs[s]);
+    for (unsigned int i = 0; i < dim * n; ++i)
+      force_lid_[c * dim * n + i] = local_id(force_map, fdofs[fperm[i]]);
+    if (fast)
+    {
+      const std::size_t base = csr_pos_.size();
+      csr_pos_.resize(base + nd * nd);
+      for (unsigned int I = 0; I < nd && fast; ++I)
+      {
+        const int row = A.RowMap().LID(
+            static_cast<TrilinosWrappers::types::int_type>(dofs_[c * nd + perm_[I]]));
+        for (unsigned int J = 0; J < nd && fast; ++J)
+        {
+          const int col = A.ColMap().LID(
+              static_cast<TrilinosWrappers::types::int_type>(dofs_[c * nd + perm_[J]]));
+          if (row < 0 || col < 0)
+          {
+            fast = false;
+            break;
+          }
+          const int *b = indices + offsets[row], *e = indices + offsets[row + 1];
+          const int *it = std::find(b, e, col);
+          if (it == e)
+            fast = false;
+          else
+            csr_pos_[base + I * nd + J] = static_cast<std::int32_t>(it - indices);
+        }
+      }
+      if (fast)
+        fast_index_[c] = n_fast++;
+      else
+        csr_pos_.resize(base);
+    }
+    if (!fast)
+      ++n_slow_;
+    ++c;
+  }
+
+  x_.assign(nd, 0.);
+  x1_.assign(nd, 0.);
+  x2_.assign(nd, 0.);
+  e_.assign(n, 0.);
+  e1_.assign(n, 0.);
+  e2_.assign(n, 0.);
+  b_.assign(n, 0.);
+  f_.assign(dim * n, 0.);
+  K_.assign(nd * nd, 0.);
+  R_.assign(nd, 0.);
+  Ks_.assign(n * n, 0.);
+  for (auto *v : {&t_diag_, &t_lap_, &t_uN_, &t_S_, &t_W_, &t_dot_, &t_Nw_, &t_dmL_})
+    v->assign(n, 0.);
+  t_D_.assign(dim * n, 0.);
+  q_beta_.assign(nq, 0.);
+  q_source_.assign(nq, Vector<double>(dim + 1));
+  q_points_.resize(nq);
+  cell_matrix_.reinit(nd, nd);
+  schur_matrix_.reinit(n, n);
+  cell_rhs_.reinit(nd);
+  cell_dofs_.resize(nd);
+  pressure_dofs_.resize(n);
+}
+
+template <int dim>
+void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
+                                     const bool matrix, const bool schur)
+{
+  const unsigned int n = n_, nd = nd_, nq = nq_;
+  const bool transient = in.bdf_order > 0;
+  const bool bdf2 = in.bdf_order == 2;
+  const bool use_eps_t = transient && in.eps_time_derivative;
+  const bool model_a = in.model_a;
+  const double nu = in.nu;
+  const double a0 = in.alpha[0], a1 = in.alpha[1], a2 = in.alpha[2];
+
+  // Gather the nodal values of the cell.
+  const int *sl = &sol_lid_[cell * nd];
+  const double *sol = in.solution->trilinos_vector()[0];
+  for (unsigned int I = 0; I < nd; ++I)
+    x_[I] = sol[sl[I]];
+  if (transient)
+  {
+    const double *o = in.old[0]->trilinos_vector()[0];
+    for (unsigned int I = 0; I < dim * n; ++I)
+      x1_[I] = o[sl[I]];
+    if (bdf2)
+    {
+      const double *o2 = in.old[1]->trilinos_vector()[0];
+      for (unsigned int I = 0; I < dim * n; ++I)
+        x2_[I] = o2[sl[I]];
+    }
+  }
+  const int *el = &eps_lid_[cell * n];
+  {
+    const double *e0 = in.eps[0]->trilinos_vector()[0];
+    for (unsigned int s = 0; s < n; ++s)
+      e_[s] = e0[el[s]];
+    if (use_eps_t)
+    {
+      const double *ep1 = in.eps[1]->trilinos_vector()[0];
+      for (unsigned int s = 0; s < n; ++s)
+        e1_[s] = ep1[el[s]];
+      if (bdf2)
+      {
+        const double *ep2 = in.eps[2]->trilinos_vector()[0];
+        for (unsigned int s = 0; s < n; ++s)
+          e2_[s] = ep2[el[s]];
+      }
+    }
+  }
+  if (in.beta)
+  {
+    const double *bv = in.beta->trilinos_vector()[0];
+    for (unsigned int s = 0; s < n; ++s)
+      b_[s] = bv[el[s]];
+  }
+  if (in.force)
+  {
+    const double *fv = in.force->trilinos_vector()[0];
+    const int *fl = &force_lid_[cell * dim * n];
+    for (unsigned int I = 0; I < dim * n; ++I)
+      f_[I] = fv[fl[I]];
+  }
+  if ((!in.beta && in.beta_function) || in.source)
+  {
+    std::copy(points_.begin() + cell * nq, points_.begin() + (cell + 1) * nq,
+              q_points_.begin());
+    if (!in.beta && in.beta_function)
+      in.beta_function->value_list(q_points_, q_beta_);
+    if (in.source)
+      in.source->vector_value_list(q_points_, q_source_);
+  }
+
+  std::fill(R_.begin(), R_.end(), 0.);
+  if (matrix)
+    std::fill(K_.begin(), K_.end(), 0.);
+  if (schur)
+    std::fill(Ks_.begin(), Ks_.end(), 0.);
+  const double h = h_[cell];
+  double *uN = t_uN_.data();
+
+  for (unsigned int q = 0; q < nq; ++q)
+  {
+    const double *N = &shape_[q * n];
+    const double *G = &grad_[(cell * nq + q) * dim * n]; // G[d * n + s]
+    const double *L = &lap_[(cell * nq + q) * n];
+    const double JxW = jxw_[cell * nq + q];
+
+    // Fields at the quadrature point.
+    double u[dim], gu[dim][dim], lapu[dim], gp[dim], geps[dim], u_t[dim];
+    double p = 0, eps = 0, eps_t = 0;
+    for (unsigned int c = 0; c < dim; ++c)
+    {
+      const double *xc = &x_[c * n];
+      double v = 0, l = 0;
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        v += xc[s] * N[s];
+        l += xc[s] * L[s];
+      }
+      u[c] = v;
+      lapu[c] = l;
+      for (unsigned int e = 0; e < dim; ++e)
+      {
+        const double *Ge = G + e * n;
+        double g = 0;
+        for (unsigned int s = 0; s < n; ++s)
+          g += xc[s] * Ge[s];
+        gu[c][e] = g;
+      }
+      u_t[c] = 0;
+      if (transient)
+      {
+        const double *x1 = &x1_[c * n];
+        double v1 = 0;
+        for (unsigned int s = 0; s < n; ++s)
+          v1 += x1[s] * N[s];
+        u_t[c] = a0 * v + a1 * v1;
+        if (bdf2)
+        {
+          const double *x2 = &x2_[c * n];
+          double v2 = 0;
+          for (unsigned int s = 0; s < n; ++s)
+            v2 += x2[s] * N[s];
+          u_t[c] += a2 * v2;
+        }
+      }
+    }
+    {
+      const double *xp = &x_[dim * n];
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        p += xp[s] * N[s];
+        eps += e_[s] * N[s];
+      }
+      for (unsigned int e = 0; e < dim; ++e)
+      {
+        const double *Ge = G + e * n;
+        double g = 0, ge = 0;
+        for (unsigned int s = 0; s < n; ++s)
+        {
+          g += xp[s] * Ge[s];
+          ge += e_[s] * Ge[s];
+        }
+        gp[e] = g;
+        geps[e] = ge;
+      }
+    }
+    if (use_eps_t)
+    {
+      double v1 = 0, v2 = 0;
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        v1 += e1_[s] * N[s];
+        v2 += e2_[s] * N[s];
+      }
+      eps_t = a0 * eps + a1 * v1 + (bdf2 ? a2 * v2 : 0.);
+    }
+    double beta = 0;
+    if (in.beta)
+      for (unsigned int s = 0; s < n; ++s)
+        beta += b_[s] * N[s];
+    else if (in.beta_function)
+      beta = q_beta_[q];
+    const double b = beta * in.inverse_density;
+    double f[dim], src[dim], s_mass = 0;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      f[d] = 0;
+      src[d] = in.source ? q_source_[q][d] : 0.;
+      if (in.force)
+      {
+        const double *fd = &f_[d * n];
+        for (unsigned int s = 0; s < n; ++s)
+          f[d] += fd[s] * N[s];
+        f[d] *= in.inverse_density;
+      }
+    }
+    if (in.source)
+      s_mass = q_source_[q][dim];
+
+    // Strong residuals of momentum and continuity (doc/fluid.md).
+    const double cp = model_a ? eps : 1.; // pressure and viscous weight
+    const double cpnu = cp * nu;
+    double m0[dim], r_m[dim], div = 0, ugeps = 0, unorm2 = 0;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      double adv = 0, ge = 0;
+      for (unsigned int e = 0; e < dim; ++e)
+      {
+        adv += gu[d][e] * u[e];
+        ge += gu[d][e] * geps[e];
+      }
+      m0[d] = eps * (u_t[d] + adv) + b * u[d] - f[d] - src[d];
+      r_m[d] = m0[d] + cp * gp[d] - cpnu * lapu[d] - (model_a ? nu * ge : 0.);
+      div += gu[d][d];
+      ugeps += u[d] * geps[d];
+      unorm2 += u[d] * u[d];
+    }
+    const double r_c = eps_t + eps * div + ugeps - s_mass;
+    const double unorm = std::sqrt(unorm2);
+    const double tau = gls_tau(in.inverse_dt, unorm, h, nu);
+    const double gamma = in.grad_div ? grad_div_gamma(unorm, h, nu) : 0.;
+
+    // Residual (minus), test functions (a, s).
+    for (unsigned int s = 0; s < n; ++s)
+    {
+      double v = 0;
+      for (unsigned int e = 0; e < dim; ++e)
+        v += u[e] * G[e * n + s];
+      uN[s] = v;
+    }
+    for (unsigned int a = 0; a < dim; ++a)
+    {
+      double *Ra = &R_[a * n];
+      const double *Ga = G + a * n;
+      const double ca = (m0[a] - (model_a ? p * geps[a] : 0.)) * JxW;
+      const double ta = tau * r_m[a] * JxW;
+      const double pa = (-cp * p + gamma * r_c) * JxW;
+      double gw[dim];
+      for (unsigned int e = 0; e < dim; ++e)
+        gw[e] = cpnu * gu[a][e] * JxW;
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        double v = ca * N[s] + pa * Ga[s] + ta * uN[s];
+        for (unsigned int e = 0; e < dim; ++e)
+          v += gw[e] * G[e * n + s];
+        Ra[s] -= v;
+      }
+    }
+    {
+      double *Rp = &R_[dim * n];
+      double trm[dim];
+      for (unsigned int e = 0; e < dim; ++e)
+        trm[e] = tau * r_m[e] * JxW;
+      const double rc = r_c * JxW;
+      for (unsigned int s = 0; s < n; ++s)
+      {
+        double v = rc * N[s];
+        for (unsigned int e = 0; e < dim; ++e)
+          v += trm[e] * G[e * n + s];
+        Rp[s] -= v;
+      }
+    }
+    if (!matrix)
+      continue;
+
+    // Jacobian in the direction of the trial functions (c, j), tau and gamma frozen:
+    // the block form of the linearisation written out in doc/fluid.md ("Assembly").
+    double *diag = t_diag_.data(), *lapj = t_lap_.data(), *D = t_D_.data();
+    double *Nw = t_Nw_.data(), *dmL = t_dmL_.data(), *S = t_S_.data(), *W = t_W_.data();
+    double *dot = t_dot_.data();
+    for (unsigned int j = 0; j < n; ++j)
+    {
+      diag[j] = eps * (a0 * N[j] + uN[j]) + b * N[j];
+      double lj = cpnu * L[j];
+      if (model_a)
+        for (unsigned int e = 0; e < dim; ++e)
+          lj += nu * G[e * n + j] * geps[e];
+      lapj[j] = lj;
+      for (unsigned int c = 0; c < dim; ++c)
+        D[c * n + j] = (eps * G[c * n + j] + N[j] * geps[c]) * JxW;
+      Nw[j] = N[j] * JxW;
+      dmL[j] = (diag[j] - lj) * JxW;
+    }
+    const double tcp = tau * cp * JxW, cpnuw = cpnu * JxW, wschur = 2. * tau * cp * JxW;
+    for (unsigned int si = 0; si < n; ++si)
+    {
+      const double Ni = N[si], tui = tau * uN[si];
+      const double Ntw = (Ni + tui) * JxW, tuiw = tui * JxW;
+      double gi[dim];
+      for (unsigned int d = 0; d < dim; ++d)
+        gi[d] = G[d * n + si];
+      for (unsigned int sj = 0; sj < n; ++sj)
+      {
+        double g = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          g += G[d * n + sj] * gi[d];
+        dot[sj] = g;
+        S[sj] = diag[sj] * Ntw - lapj[sj] * tuiw + cpnuw * g;
+        W[sj] = eps * N[sj] * Ntw;
+      }
+      for (unsigned int a = 0; a < dim; ++a)
+      {
+        double *row = &K_[(a * n + si) * nd];
+        const double ga = gamma * gi[a], ta = tau * r_m[a];
+        for (unsigned int c = 0; c < dim; ++c)
+        {
+          double *Kr = row + c * n;
+          const double g = gu[a][c], tc = ta * gi[c];
+          const double *Dc = D + c * n;
+          if (a == c)
+            for (unsigned int sj = 0; sj < n; ++sj)
+              Kr[sj] += S[sj] + g * W[sj] + ga * Dc[sj] + tc * Nw[sj];
+          else
+            for (unsigned int sj = 0; sj < n; ++sj)
+              Kr[sj] += g * W[sj] + ga * Dc[sj] + tc * Nw[sj];
+        }
+        double *Kp = row + dim * n;
+        const double *Ga = G + a * n;
+        const double pa = cp * gi[a] + (model_a ? geps[a] * Ni : 0.);
+        const double ct = cp * tuiw;
+        for (unsigned int sj = 0; sj < n; ++sj)
+          Kp[sj] += ct * Ga[sj] - Nw[sj] * pa;
+      }
+      double *row = &K_[(dim * n + si) * nd];
+      for (unsigned int c = 0; c < dim; ++c)
+      {
+        double gtu = 0;
+        for (unsigned int a = 0; a < dim; ++a)
+          gtu += gu[a][c] * gi[a];
+        const double eg = tau * eps * gtu, tg = tau * gi[c];
+        double *Kr = row + c * n;
+        const double *Dc = D + c * n;
+        for (unsigned int sj = 0; sj < n; ++sj)
+          Kr[sj] += Dc[sj] * Ni + eg * Nw[sj] + tg * dmL[sj];
+      }
+      double *Kp = row + dim * n;
+      for (unsigned int sj = 0; sj < n; ++sj)
+        Kp[sj] += tcp * dot[sj];
+      if (schur)
+      {
+        double *Ks = &Ks_[si * n];
+        for (unsigned int sj = 0; sj < n; ++sj)
+          Ks[sj] += wschur * dot[sj];
+      }
+    }
+  }
+}
+
+template <int dim>
+void VANSAssembler<dim>::scatter_slow(const unsigned int cell, const bool matrix,
+                                      VectorType &residual,
+                                      TrilinosWrappers::SparseMatrix *A)
+{
+  const unsigned int nd = nd_;
+  for (unsigned int I = 0; I < nd; ++I)
+  {
+    cell_rhs_(perm_[I]) = R_[I];
+    cell_dofs_[I] = dofs_[cell * nd + I];
+    if (matrix)
+      for (unsigned int J = 0; J < nd; ++J)
+        cell_matrix_(perm_[I], perm_[J]) = K_[I * nd + J];
+  }
+  if (matrix)
+    constraints_->distribute_local_to_global(cell_matrix_, cell_rhs_, cell_dofs_, *A,
+                                             residual);
+  else
+    constraints_->distribute_local_to_global(cell_rhs_, cell_dofs_, residual);
+}
+
+template <int dim>
+void VANSAssembler<dim>::assemble(const Input &in, VectorType &residual,
+                                  TrilinosWrappers::SparseMatrix *A,
+                                  TrilinosWrappers::SparseMatrix *schur,
+                                  const AffineConstraints<double> *schur_constraints)
+{
+  const bool matrix = A != nullptr;
+  const bool with_schur = matrix && schur != nullptr;
+  const unsigned int n = n_, nd = nd_;
+  int *offsets = nullptr, *indices = nullptr;
+  double *values = nullptr;
+  if (matrix && !csr_pos_.empty())
+    AssertThrow(csr_arrays(*A, offsets, indices, values),
+                ExcMessage("VANSAssembler: the matrix storage changed since reinit()"));
+  double *rhs = residual.begin();
+  for (unsigned int c = 0; c < n_cells_; ++c)
+  {
+    cell_kernel(c, in, matrix, with_schur);
+    const int fast = fast_index_[c];
+    if (fast >= 0)
+    {
+      const int *rp = &rhs_pos_[c * nd];
+      for (unsigned int I = 0; I < nd; ++I)
+        rhs[rp[I]] += R_[I];
+      if (matrix)
+      {
+        const std::int32_t *pos = &csr_pos_[static_cast<std::size_t>(fast) * nd * nd];
+        for (unsigned int k = 0; k < nd * nd; ++k)
+          values[pos[k]] += K_[k];
+      }
+    }
+    else
+      scatter_slow(c, matrix, residual, A);
+    if (with_schur)
+    {
+      for (unsigned int si = 0; si < n; ++si)
+      {
+        pressure_dofs_[si] = dofs_[c * nd + perm_[dim * n + si]];
+        for (unsigned int sj = 0; sj < n; ++sj)
+          schur_matrix_(si, sj) = Ks_[si * n + sj];
+      }
+      schur_constraints->distribute_local_to_global(schur_matrix_, pressure_dofs_, *schur);
+    }
+  }
+}
+
+template class VANSAssembler<2>;
+template class VANSAssembler<3>;
+} // namespace eunoe::fluid
