@@ -22,3 +22,16 @@ eunoe_add_test(NAME fluid_appendix_b2 SOURCES test_appendix_b2.cc LIBRARIES core
                TIMEOUT 30)
 eunoe_add_test(NAME fluid_void_fraction_file SOURCES test_void_fraction_file.cc
                LIBRARIES core fluid TIMEOUT 30)
+# Checkpoint + restart continue bit for bit; damaged checkpoints are input errors. The
+# same executable on 1 rank (fluid_restart) and on 2 ranks (fluid_restart_2ranks).
+eunoe_add_test(NAME fluid_restart SOURCES test_restart.cc LIBRARIES core fluid TIMEOUT 120)
+if(TARGET eunoe-fluid)
+  add_dependencies(test_fluid_restart eunoe-fluid)
+endif()
+add_test(NAME fluid_restart_2ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                 $<TARGET_FILE:test_fluid_restart>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+get_test_property(fluid_restart ENVIRONMENT _eunoe_restart_env)
+set_tests_properties(fluid_restart_2ranks PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "${_eunoe_restart_env}")

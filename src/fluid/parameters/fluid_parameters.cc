@@ -1,4 +1,3 @@
-#include <eunoe/core/input_error.h>
 #include <eunoe/fluid/parameters/fluid_parameters.h>
 
 namespace eunoe::fluid
@@ -48,9 +47,5 @@ void FluidParameters::parse_parameters(dealii::ParameterHandler &prm,
   non_linear_solver.parse_parameters(prm, file);
   linear_solver.parse_parameters(prm, file);
   output.parse_parameters(prm);
-  if (restart.checkpoint || restart.restart)
-    core::throw_input_error(file, "restart/checkpoint",
-                            "checkpoint and restart are not implemented in eunoe-fluid",
-                            "false");
 }
 } // namespace eunoe::fluid
