@@ -13,6 +13,9 @@ eunoe_add_test(NAME fluid_taylor_green SOURCES test_taylor_green.cc LIBRARIES co
                TIMEOUT 100)
 eunoe_add_test(NAME fluid_ranks SOURCES test_ranks.cc LIBRARIES core fluid RANKS 2
                TIMEOUT 100)
+# preconditioner = schur: the same solution as ILU with fewer GMRES iterations.
+eunoe_add_test(NAME fluid_schur_preconditioner SOURCES test_schur_preconditioner.cc
+               LIBRARIES core fluid RANKS 2 TIMEOUT 200)
 eunoe_add_test(NAME fluid_bad_input SOURCES test_bad_input.cc LIBRARIES core fluid
                TIMEOUT 60)
 if(TARGET eunoe-fluid)

@@ -118,9 +118,8 @@ int main(int argc, char **argv)
       << "  set periodic_direction = 0\n end\n"
       << " subsection bc 1\n  set id = 2\n  set type = periodic\n  set periodic_id = 3\n"
       << "  set periodic_direction = 1\n end\nend\n"
-      << solver_text
-      << "subsection linear solver\n set relative residual = 1e-11\n set minimum residual "
-         "= 1e-15\n"
+      << solver_text << "subsection linear solver\n set preconditioner = ilu\n"
+      << " set relative residual = 1e-11\n set minimum residual = 1e-15\n"
       << "end\n"
       << "subsection post-processing\n set axial pressure stations = 8\nend\n";
     ok = compare("Taylor-Green, periodic (ILU)", test::parse_case(t.str(), "ranks_tg.prm"),

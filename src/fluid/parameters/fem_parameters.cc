@@ -12,6 +12,10 @@ void FEMParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("pressure order", "1", Patterns::Integer(1, 2),
                     "polynomial degree of the pressure; equal to the velocity order "
                     "(stabilised equal-order elements)");
+  prm.declare_entry("mapping order", "0", Patterns::Integer(0, 4),
+                    "polynomial degree of the geometry's mapping (MappingQ); 0 = the "
+                    "velocity order. A higher degree (e.g. 2 with Q1 elements) follows "
+                    "curved boundaries such as the cylinder's wall more closely");
   prm.leave_subsection();
 }
 
@@ -20,6 +24,7 @@ void FEMParameters::parse_parameters(dealii::ParameterHandler &prm, const std::s
   prm.enter_subsection("FEM");
   velocity_order = prm.get_integer("velocity order");
   pressure_order = prm.get_integer("pressure order");
+  mapping_order = prm.get_integer("mapping order");
   prm.leave_subsection();
   if (pressure_order != velocity_order)
     core::throw_input_error(file, "FEM/pressure order",

@@ -9,8 +9,10 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.enter_subsection("linear solver");
   prm.declare_entry("method", "gmres", Patterns::Selection("gmres|direct"),
                     "gmres (Trilinos) or direct (Amesos KLU, small problems)");
-  prm.declare_entry("preconditioner", "ilu", Patterns::Selection("ilu|amg"),
-                    "preconditioner of gmres");
+  prm.declare_entry("preconditioner", "schur", Patterns::Selection("ilu|amg|schur"),
+                    "preconditioner of gmres: ilu or amg of the whole system, or schur "
+                    "(block upper-triangular: AMG on a pressure-Poisson approximation "
+                    "of the Schur complement, then ILU of the whole system; doc/fluid.md)");
   prm.declare_entry("max iters", "1000", Patterns::Integer(1), "GMRES iterations");
   prm.declare_entry("max krylov vectors", "200", Patterns::Integer(1), "GMRES restart");
   prm.declare_entry("relative residual", "1e-3", Patterns::Double(0),

@@ -16,6 +16,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
@@ -90,7 +91,7 @@ FluidDynamicsVANS<dim>::FluidDynamicsVANS(MPI_Comm comm, const FluidParameters &
   fe_ = std::make_unique<FESystem<dim>>(FE_Q<dim>(k), dim, FE_Q<dim>(k), 1);
   eps_fe_ = std::make_unique<FE_Q<dim>>(k);
   force_fe_ = std::make_unique<FESystem<dim>>(FE_Q<dim>(k), dim);
-  mapping_ = std::make_unique<MappingQ<dim>>(k);
+  mapping_ = std::make_unique<MappingQ<dim>>(prm_.fem.effective_mapping_order());
   dt_ = prm_.simulation_control.time_step;
   dt_old_ = dt_;
 
@@ -211,6 +212,7 @@ void FluidDynamicsVANS<dim>::make_grid()
   // Boundaries without a condition (or with none/outlet) are natural; without one, the
   // pressure is fixed at one dof to remove the constant from the null space.
   natural_boundary_ = false;
+  natural_ids_.clear();
   for (const auto id : mesh_ids)
   {
     bool essential = false;
@@ -219,6 +221,8 @@ void FluidDynamicsVANS<dim>::make_grid()
           bc.type != BoundaryType::none && bc.type != BoundaryType::outlet)
         essential = true;
     natural_boundary_ = natural_boundary_ || !essential;
+    if (!essential)
+      natural_ids_.push_back(id);
   }
 }
 
@@ -254,6 +258,12 @@ void FluidDynamicsVANS<dim>::setup_dofs()
   system_matrix_.reinit(sp);
   matrix_valid_ = false;
 
+  schur_preconditioner_.reset();
+  use_schur_ =
+      prm_.linear_solver.method == "gmres" && prm_.linear_solver.preconditioner == "schur";
+  if (use_schur_)
+    setup_schur();
+
   present_solution_.reinit(owned_, relevant_, comm_);
   old_solutions_.assign(2, present_solution_);
   newton_update_.reinit(owned_, comm_);
@@ -262,6 +272,64 @@ void FluidDynamicsVANS<dim>::setup_dofs()
   eps_next_.reinit(eps_owned_, eps_relevant_, comm_);
   force_.reinit(force_owned_, force_relevant_, comm_);
   beta_.reinit(eps_owned_, eps_relevant_, comm_);
+  assembler_.reinit(*mapping_, dof_handler_, eps_dof_, force_dof_, zero_constraints_,
+                    present_solution_, eps_[0], force_, system_rhs_, system_matrix_);
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::setup_schur()
+{
+  const ComponentMask pmask = fe_->component_mask(FEValuesExtractors::Scalar(dim));
+  pressure_owned_ = DoFTools::extract_dofs(dof_handler_, pmask);
+  pressure_relevant_ = IndexSet(dof_handler_.n_dofs());
+  const unsigned int dpc = fe_->n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(dpc), pdofs;
+  for (const auto &cell : dof_handler_.active_cell_iterators())
+    if (!cell->is_artificial())
+    {
+      cell->get_dof_indices(dofs);
+      for (unsigned int i = 0; i < dpc; ++i)
+        if (fe_->system_to_component_index(i).first == dim)
+          pressure_relevant_.add_index(dofs[i]);
+    }
+  pressure_relevant_.compress();
+  pressure_positions_.clear();
+  for (const auto i : pressure_owned_)
+    pressure_positions_.push_back(owned_.index_within_set(i));
+
+  // S~ carries the pressure's constraints (hanging nodes, periodicity, the pinned dof) and
+  // p = 0 on the natural boundaries, where the do-nothing condition fixes the pressure.
+  schur_constraints_.clear();
+  schur_constraints_.reinit(relevant_);
+  DoFTools::make_hanging_node_constraints(dof_handler_, schur_constraints_);
+  for (const auto &bc : prm_.boundary_conditions.conditions)
+    if (bc.type == BoundaryType::periodic)
+      DoFTools::make_periodicity_constraints(dof_handler_, bc.id, bc.periodic_id,
+                                             bc.periodic_direction, schur_constraints_);
+  const Functions::ZeroFunction<dim> zero(dim + 1);
+  for (const auto id : natural_ids_)
+    VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, zero,
+                                             schur_constraints_, pmask);
+  for (const auto &line : zero_constraints_.get_lines())
+    if (pressure_relevant_.is_element(line.index) && line.entries.empty() &&
+        !schur_constraints_.is_constrained(line.index))
+      schur_constraints_.add_line(line.index);
+  schur_constraints_.close();
+
+  TrilinosWrappers::SparsityPattern sp(pressure_owned_, pressure_owned_, pressure_relevant_,
+                                       comm_);
+  for (const auto &cell : dof_handler_.active_cell_iterators())
+    if (cell->is_locally_owned())
+    {
+      cell->get_dof_indices(dofs);
+      pdofs.clear();
+      for (unsigned int i = 0; i < dpc; ++i)
+        if (fe_->system_to_component_index(i).first == dim)
+          pdofs.push_back(dofs[i]);
+      schur_constraints_.add_entries_local_to_global(pdofs, sp, false);
+    }
+  sp.compress();
+  schur_matrix_.reinit(sp);
 }
 
 template <int dim>
@@ -337,7 +405,11 @@ void FluidDynamicsVANS<dim>::interpolate_void_fraction(const double t)
 template <int dim>
 void FluidDynamicsVANS<dim>::setup()
 {
+  if (prm_.restart.restart) // checkpoint: check its files (fluid_checkpoint.cc)
+    read_checkpoint_header();
   make_grid();
+  if (prm_.restart.restart) // checkpoint: its refined mesh
+    load_checkpoint_mesh();
   setup_dofs();
   // Created once the input has been checked: a TimerOutput destroyed by an InputError
   // would print a warning about the uncaught exception.
@@ -355,6 +427,8 @@ void FluidDynamicsVANS<dim>::setup()
   present_solution_ = owned;
   old_solutions_[0] = present_solution_;
   old_solutions_[1] = present_solution_;
+  if (prm_.restart.restart) // checkpoint: solutions, void fraction, time, step
+    load_checkpoint_state();
   pcout_ << "eunoe-fluid: " << triangulation_.n_global_active_cells() << " cells, "
          << dof_handler_.n_dofs() << " dofs (Q" << prm_.fem.velocity_order << "-Q"
          << prm_.fem.velocity_order << "), "
@@ -393,222 +467,40 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 {
   TimerOutput::Scope scope(*timer_,
                            assemble_matrix ? "assemble jacobian" : "assemble residual");
+  const bool transient = bdf_order_ > 0;
+  typename VANSAssembler<dim>::Input in;
+  in.solution = &present_solution_;
+  in.old = {{&old_solutions_[0], &old_solutions_[1]}};
+  in.eps = {{&eps_[0], &eps_[1], &eps_[2]}};
+  in.beta = have_beta_ ? &beta_ : nullptr;
+  if (beta_function_)
+    beta_function_->set_time(time_);
+  in.beta_function = beta_function_.get();
+  in.force = have_force_ ? &force_ : nullptr;
+  if (source_)
+    source_->set_time(time_);
+  in.source = source_.get();
+  in.bdf_order = bdf_order_;
+  in.alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
+  in.inverse_dt = transient ? 1. / dt_ : 0.;
+  in.nu = prm_.physical_properties.kinematic_viscosity;
+  in.inverse_density = 1. / prm_.physical_properties.density;
+  in.model_a = prm_.vans.model == VANSModel::model_a;
+  in.grad_div = prm_.vans.grad_div;
+  in.eps_time_derivative = prm_.vans.void_fraction_time_derivative;
+
+  const bool schur = use_schur_ && assemble_matrix;
   if (assemble_matrix)
     system_matrix_ = 0;
+  if (schur)
+    schur_matrix_ = 0;
   system_rhs_ = 0;
-
-  const unsigned int k = prm_.fem.velocity_order;
-  const QGauss<dim> quadrature(k + 1);
-  const unsigned int nq = quadrature.size();
-  const unsigned int dpc = fe_->n_dofs_per_cell();
-  const bool transient = bdf_order_ > 0;
-  const bool model_a = prm_.vans.model == VANSModel::model_a;
-  const bool use_eps_t = transient && prm_.vans.void_fraction_time_derivative;
-  const double nu = prm_.physical_properties.kinematic_viscosity;
-  const double inv_rho = 1. / prm_.physical_properties.density;
-  const double inv_dt = transient ? 1. / dt_ : 0.;
-  const auto alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
-
-  FEValues<dim> fv(*mapping_, *fe_, quadrature,
-                   update_values | update_gradients | update_hessians |
-                       update_quadrature_points | update_JxW_values);
-  FEValues<dim> ev(*mapping_, *eps_fe_, quadrature, update_values | update_gradients);
-  FEValues<dim> ffv(*mapping_, *force_fe_, quadrature, update_values);
-  const FEValuesExtractors::Vector vel(0);
-  const FEValuesExtractors::Scalar pres(dim);
-
-  FullMatrix<double> cell_matrix(dpc, dpc);
-  Vector<double> cell_rhs(dpc);
-  std::vector<types::global_dof_index> dof_indices(dpc);
-
-  std::vector<Tensor<1, dim>> u(nq), u1(nq), u2(nq), lap_u(nq), grad_p(nq), grad_eps(nq),
-      force(nq);
-  std::vector<Tensor<2, dim>> grad_u(nq);
-  std::vector<double> p(nq), div_u(nq), eps(nq), eps1(nq), eps2(nq), beta(nq, 0.);
-  std::vector<Vector<double>> src(nq, Vector<double>(dim + 1));
-
-  std::vector<Tensor<1, dim>> gN(dpc), lm(dpc), dr_m(dpc);
-  std::vector<double> N(dpc), lN(dpc), uN(dpc), dr_c(dpc);
-  std::vector<unsigned int> comp(dpc);
-  for (unsigned int i = 0; i < dpc; ++i)
-    comp[i] = fe_->system_to_component_index(i).first;
-
-  for (const auto &cell : dof_handler_.active_cell_iterators())
-  {
-    if (!cell->is_locally_owned())
-      continue;
-    fv.reinit(cell);
-    const typename DoFHandler<dim>::active_cell_iterator ecell(
-        &triangulation_, cell->level(), cell->index(), &eps_dof_);
-    ev.reinit(ecell);
-    fv[vel].get_function_values(present_solution_, u);
-    fv[vel].get_function_gradients(present_solution_, grad_u);
-    fv[vel].get_function_divergences(present_solution_, div_u);
-    fv[vel].get_function_laplacians(present_solution_, lap_u);
-    fv[pres].get_function_values(present_solution_, p);
-    fv[pres].get_function_gradients(present_solution_, grad_p);
-    if (transient)
-    {
-      fv[vel].get_function_values(old_solutions_[0], u1);
-      if (bdf_order_ == 2)
-        fv[vel].get_function_values(old_solutions_[1], u2);
-    }
-    ev.get_function_values(eps_[0], eps);
-    ev.get_function_gradients(eps_[0], grad_eps);
-    if (use_eps_t)
-    {
-      ev.get_function_values(eps_[1], eps1);
-      if (bdf_order_ == 2)
-        ev.get_function_values(eps_[2], eps2);
-    }
-    if (have_beta_)
-      ev.get_function_values(beta_, beta);
-    else if (beta_function_)
-    {
-      beta_function_->set_time(time_);
-      beta_function_->value_list(fv.get_quadrature_points(), beta);
-    }
-    if (have_force_)
-    {
-      const typename DoFHandler<dim>::active_cell_iterator fcell(
-          &triangulation_, cell->level(), cell->index(), &force_dof_);
-      ffv.reinit(fcell);
-      ffv[vel].get_function_values(force_, force);
-    }
-    if (source_)
-    {
-      source_->set_time(time_);
-      source_->vector_value_list(fv.get_quadrature_points(), src);
-    }
-    const double h = equivalent_diameter<dim>(cell->measure());
-    cell_matrix = 0;
-    cell_rhs = 0;
-
-    for (unsigned int q = 0; q < nq; ++q)
-    {
-      const double JxW = fv.JxW(q);
-      Tensor<1, dim> u_t;
-      double eps_t = 0;
-      if (transient)
-      {
-        u_t = alpha[0] * u[q] + alpha[1] * u1[q];
-        if (bdf_order_ == 2)
-          u_t += alpha[2] * u2[q];
-      }
-      if (use_eps_t)
-      {
-        eps_t = alpha[0] * eps[q] + alpha[1] * eps1[q];
-        if (bdf_order_ == 2)
-          eps_t += alpha[2] * eps2[q];
-      }
-      const double e = eps[q];
-      const double b = beta[q] * inv_rho;
-      const double cp = model_a ? e : 1.; // pressure and viscous weights (model A: eps)
-      Tensor<1, dim> s, f;
-      for (unsigned int d = 0; d < dim; ++d)
-        s[d] = src[q][d];
-      const double s_mass = src[q][dim];
-      if (have_force_)
-        f = force[q] * inv_rho;
-      const Tensor<1, dim> adv = grad_u[q] * u[q];
-      // Strong residuals of momentum and continuity (doc/fluid.md).
-      Tensor<1, dim> r_m =
-          e * (u_t + adv) + cp * grad_p[q] - cp * nu * lap_u[q] + b * u[q] - f - s;
-      if (model_a)
-        r_m -= nu * (grad_u[q] * grad_eps[q]);
-      const double r_c = eps_t + e * div_u[q] + u[q] * grad_eps[q] - s_mass;
-      const double tau = gls_tau(inv_dt, u[q].norm(), h, nu);
-      const double gamma = prm_.vans.grad_div ? grad_div_gamma(u[q].norm(), h, nu) : 0.;
-
-      // The shape functions are primitive: each has one non-zero component comp[i], so
-      // the vector products reduce to scalars (doc/fluid.md, "assembly").
-      for (unsigned int i = 0; i < dpc; ++i)
-      {
-        N[i] = fv.shape_value(i, q);
-        gN[i] = fv.shape_grad(i, q);
-        lN[i] = trace(fv.shape_hessian(i, q));
-        uN[i] = gN[i] * u[q];
-      }
-      const Tensor<1, dim> m0 = e * (u_t + adv) + b * u[q] - f - s;
-      for (unsigned int i = 0; i < dpc; ++i)
-      {
-        const unsigned int a = comp[i];
-        double r;
-        if (a < dim)
-        {
-          r = m0[a] * N[i] + cp * nu * (grad_u[q][a] * gN[i]) - cp * p[q] * gN[i][a] +
-              tau * r_m[a] * uN[i] + gamma * r_c * gN[i][a];
-          if (model_a)
-            r -= p[q] * grad_eps[q][a] * N[i];
-        }
-        else
-          r = r_c * N[i] + tau * (r_m * gN[i]);
-        cell_rhs(i) -= r * JxW;
-      }
-
-      if (!assemble_matrix)
-        continue;
-      // Linearisation in the direction of shape function j (tau and gamma frozen):
-      // lm = d/du of the Galerkin momentum part, dr_m and dr_c of the strong residuals.
-      for (unsigned int j = 0; j < dpc; ++j)
-      {
-        const unsigned int c = comp[j];
-        if (c < dim)
-        {
-          Tensor<1, dim> l;
-          for (unsigned int d = 0; d < dim; ++d)
-            l[d] = e * N[j] * grad_u[q][d][c];
-          l[c] += e * (alpha[0] * N[j] + uN[j]) + b * N[j];
-          lm[j] = l;
-          dr_m[j] = l;
-          dr_m[j][c] -= cp * nu * lN[j];
-          if (model_a)
-            dr_m[j][c] -= nu * (gN[j] * grad_eps[q]);
-          dr_c[j] = e * gN[j][c] + N[j] * grad_eps[q][c];
-        }
-        else
-        {
-          lm[j] = Tensor<1, dim>();
-          dr_m[j] = cp * gN[j];
-          dr_c[j] = 0;
-        }
-      }
-      for (unsigned int i = 0; i < dpc; ++i)
-      {
-        const unsigned int a = comp[i];
-        if (a < dim)
-        {
-          const double Ni = N[i], tui = tau * uN[i], gia = gamma * gN[i][a];
-          const double trm = tau * r_m[a], pe = model_a ? grad_eps[q][a] * Ni : 0.;
-          for (unsigned int j = 0; j < dpc; ++j)
-          {
-            const unsigned int c = comp[j];
-            double v = lm[j][a] * Ni + dr_m[j][a] * tui + dr_c[j] * gia;
-            if (c < dim)
-            {
-              if (c == a)
-                v += cp * nu * (gN[j] * gN[i]);
-              v += trm * N[j] * gN[i][c];
-            }
-            else
-              v -= N[j] * (cp * gN[i][a] + pe);
-            cell_matrix(i, j) += v * JxW;
-          }
-        }
-        else
-          for (unsigned int j = 0; j < dpc; ++j)
-            cell_matrix(i, j) += (dr_c[j] * N[i] + tau * (dr_m[j] * gN[i])) * JxW;
-      }
-    }
-    cell->get_dof_indices(dof_indices);
-    if (assemble_matrix)
-      zero_constraints_.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices,
-                                                   system_matrix_, system_rhs_);
-    else
-      zero_constraints_.distribute_local_to_global(cell_rhs, dof_indices, system_rhs_);
-  }
+  assembler_.assemble(in, system_rhs_, assemble_matrix ? &system_matrix_ : nullptr,
+                      schur ? &schur_matrix_ : nullptr, &schur_constraints_);
   if (assemble_matrix)
     system_matrix_.compress(VectorOperation::add);
+  if (schur)
+    schur_matrix_.compress(VectorOperation::add);
   system_rhs_.compress(VectorOperation::add);
 }
 
@@ -625,6 +517,46 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
   {
     TrilinosWrappers::SolverDirect solver(control);
     solver.solve(system_matrix_, newton_update_, system_rhs_);
+  }
+  else if (use_schur_)
+  {
+    if (!schur_preconditioner_ || new_matrix)
+    {
+      TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
+      if (!schur_preconditioner_)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+        amg.elliptic = true;
+        amg.higher_order_elements = prm_.fem.velocity_order > 1;
+        amg.n_cycles = ls.amg_n_cycles;
+        amg.w_cycle = ls.amg_w_cycles;
+        amg.aggregation_threshold = ls.amg_aggregation_threshold;
+        amg.smoother_sweeps = ls.amg_smoother_sweeps;
+        BlockSchurPreconditioner::ILUData ilu;
+        ilu.fill = ls.ilu_fill;
+        ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
+        ilu.relative_tolerance = ls.ilu_relative_tolerance;
+        schur_preconditioner_ = std::make_unique<BlockSchurPreconditioner>();
+        schur_preconditioner_->initialize(system_matrix_, schur_matrix_, pressure_owned_,
+                                          pressure_relevant_, pressure_positions_, ilu,
+                                          amg);
+      }
+      else
+        schur_preconditioner_->recompute(true);
+    }
+    // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
+    // application of the preconditioner at the end of each solve.
+    SolverFGMRES<VectorType> solver(
+        control, typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
+    try
+    {
+      solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
+    }
+    catch (const SolverControl::NoConvergence &e)
+    {
+      pcout_ << "  warning: GMRES did not converge in " << e.last_step
+             << " iterations (residual " << e.last_residual << ")" << std::endl;
+    }
   }
   else
   {
@@ -782,13 +714,15 @@ template <int dim>
 void FluidDynamicsVANS<dim>::run()
 {
   const auto &sc = prm_.simulation_control;
-  if (sc.output_frequency > 0)
+  if (sc.output_frequency > 0 && !restarted_) // a restart continues the checkpoint's .pvd
     output_results();
   if (sc.method == "steady")
   {
     advance();
     pcout_ << "steady solve: " << last_newton_ << " Newton iterations, " << last_linear_
            << " linear iterations, residual " << last_residual_ << std::endl;
+    if (prm_.restart.checkpoint)
+      write_checkpoint();
     if (sc.output_frequency > 0)
       output_results();
   }
@@ -809,6 +743,8 @@ void FluidDynamicsVANS<dim>::run()
       }
       if (sc.output_frequency > 0 && step_ % sc.output_frequency == 0)
         output_results();
+      if (prm_.restart.checkpoint && step_ % prm_.restart.frequency == 0)
+        write_checkpoint();
     }
   if (prm_.timer.type != "none")
     timer_->print_summary();

@@ -1,6 +1,7 @@
 #pragma once
-// subsection linear solver (Lethe names, thesis Appendix B.2): GMRES (Trilinos) with ILU
-// or AMG preconditioning, or a direct solve (Amesos KLU) for small problems.
+// subsection linear solver (Lethe names, thesis Appendix B.2): GMRES preconditioned by the
+// block Schur preconditioner (default; block_schur_preconditioner.h), by ILU or by AMG of
+// the whole Jacobian (Trilinos), or a direct solve (Amesos KLU) for small problems.
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -10,8 +11,8 @@ namespace eunoe::fluid
 {
 struct LinearSolverParameters
 {
-  std::string method = "gmres";       ///< gmres | direct
-  std::string preconditioner = "ilu"; ///< ilu | amg
+  std::string method = "gmres";         ///< gmres | direct
+  std::string preconditioner = "schur"; ///< schur | ilu | amg
   unsigned int max_iterations = 1000;
   unsigned int max_krylov_vectors = 200;
   double relative_residual = 1e-3;

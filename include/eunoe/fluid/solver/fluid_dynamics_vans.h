@@ -20,6 +20,8 @@
 // FE_Q(k)); create them with locally_owned_dofs() of those handlers (no ghosts needed).
 
 #include <eunoe/fluid/parameters/fluid_parameters.h>
+#include <eunoe/fluid/solver/block_schur_preconditioner.h>
+#include <eunoe/fluid/solver/vans_assembler.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
@@ -121,6 +123,7 @@ public:
 private:
   void make_grid();
   void setup_dofs();
+  void setup_schur();
   void make_constraints(dealii::AffineConstraints<double> &constraints, double t,
                         bool homogeneous) const;
   void interpolate_void_fraction(double t);
@@ -142,7 +145,16 @@ private:
   dealii::AffineConstraints<double> nonzero_constraints_, zero_constraints_;
 
   dealii::TrilinosWrappers::SparseMatrix system_matrix_;
+  VANSAssembler<dim> assembler_;
   std::unique_ptr<dealii::TrilinosWrappers::PreconditionBase> preconditioner_;
+  // preconditioner = schur: the pressure-Poisson approximation S~ of the Schur complement
+  // on the pressure dofs (block_schur_preconditioner.h), assembled with the Jacobian.
+  bool use_schur_ = false;
+  dealii::IndexSet pressure_owned_, pressure_relevant_;
+  std::vector<unsigned int> pressure_positions_;
+  dealii::AffineConstraints<double> schur_constraints_;
+  dealii::TrilinosWrappers::SparseMatrix schur_matrix_;
+  std::unique_ptr<BlockSchurPreconditioner> schur_preconditioner_;
   VectorType present_solution_;           // ghosted, the Newton iterate
   std::vector<VectorType> old_solutions_; // ghosted, u_n, u_{n-1}
   VectorType newton_update_, system_rhs_; // owned
@@ -166,6 +178,27 @@ private:
   unsigned int last_newton_ = 0, last_linear_ = 0;
   double last_residual_ = 0;
   bool natural_boundary_ = false;
+  std::vector<dealii::types::boundary_id> natural_ids_;
   std::unique_ptr<dealii::TimerOutput> timer_;
+
+  // --- checkpoint and restart (subsection restart; src/fluid/solver/fluid_checkpoint.cc)
+public:
+  /// Writes the checkpoint <output path><restart/filename>.fluid.* (mesh, u_{n+1}, u_n,
+  /// u_{n-1}, the three void-fraction levels, time, step, dt, BDF state, .pvd records),
+  /// atomically. Collective; call after setup(). run() calls it every restart/frequency
+  /// steps when restart/checkpoint = true.
+  void write_checkpoint();
+  /// Whether setup() restarted from a checkpoint (restart/restart = true).
+  bool restarted() const { return restarted_; }
+
+private:
+  void read_checkpoint_header();  // restart, before make_grid(): checks the files
+  void load_checkpoint_mesh();    // restart, after make_grid(): the checkpoint's mesh
+  void load_checkpoint_state();   // restart, at the end of setup(): vectors, time, step
+  std::string checkpoint_header_; // the header read at restart
+  bool restarted_ = false;        // setup() loaded a checkpoint
+  unsigned int checkpoint_generation_ = 0;    // of the last checkpoint written or read
+  std::vector<std::string> checkpoint_files_; // its mesh files (removed by the next one)
+  // --- end of checkpoint and restart ------------------------------------------------
 };
 } // namespace eunoe::fluid
