@@ -6,7 +6,7 @@ eunoe_add_test(NAME fluid_vans_mms SOURCES test_mms.cc LIBRARIES core fluid TIME
                ARGS 1:modelA:steady 1:modelB:steady 1:modelA:bdf2 1:modelB:bdf2
                     2:modelA:bdf2 2:modelB:bdf2)
 eunoe_add_test(NAME fluid_cylinder_flow SOURCES test_cylinder_flow.cc LIBRARIES core fluid
-               TIMEOUT 200)
+               RANKS 2 TIMEOUT 400 ARGS poiseuille:3:2 plug:1:0 plug:1:2)
 eunoe_add_test(NAME fluid_darcy_zone SOURCES test_darcy_zone.cc LIBRARIES core fluid
                TIMEOUT 100)
 eunoe_add_test(NAME fluid_taylor_green SOURCES test_taylor_green.cc LIBRARIES core fluid
