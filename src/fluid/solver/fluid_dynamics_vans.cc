@@ -389,6 +389,34 @@ void FluidDynamicsVANS<dim>::make_constraints(AffineConstraints<double> &constra
 }
 
 template <int dim>
+bool FluidDynamicsVANS<dim>::inlet_values_changed(const double t) const
+{
+  const ComponentMask mask = fe_->component_mask(FEValuesExtractors::Vector(0));
+  std::map<types::global_dof_index, double> values;
+  for (const auto &bc : prm_.boundary_conditions.conditions)
+    if (bc.type == BoundaryType::function)
+    {
+      VelocityAsSystemFunction<dim> f(boundary_functions_.at(bc.id));
+      f.set_time(t);
+      VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, bc.id, f, values,
+                                               mask);
+    }
+  bool changed = false;
+  for (const auto &[dof, value] : values)
+    if (!nonzero_constraints_.is_inhomogeneously_constrained(dof) ||
+        nonzero_constraints_.get_inhomogeneity(dof) != value)
+    {
+      // A dof whose value is 0 is constrained homogeneously: no change either.
+      if (value == 0. && nonzero_constraints_.is_constrained(dof) &&
+          !nonzero_constraints_.is_inhomogeneously_constrained(dof))
+        continue;
+      changed = true;
+      break;
+    }
+  return Utilities::MPI::logical_or(changed, comm_);
+}
+
+template <int dim>
 void FluidDynamicsVANS<dim>::interpolate_void_fraction(const double t)
 {
   VectorType owned(eps_owned_, comm_);
@@ -698,9 +726,12 @@ unsigned int FluidDynamicsVANS<dim>::advance()
   if (steady)
     ++step_;
   {
-    // The inhomogeneous constraints change only through time-dependent inlet functions.
+    // The inhomogeneous constraints change only through time-dependent inlet functions:
+    // their new boundary values (a face loop over those boundaries) are compared with
+    // the present inhomogeneities, and the constraints (with the costly no-normal-flux
+    // part) are rebuilt only when one differs.
     TimerOutput::Scope scope(*timer_, "constraints");
-    if (!boundary_functions_.empty())
+    if (!boundary_functions_.empty() && inlet_values_changed(time_))
       make_constraints(nonzero_constraints_, time_, false);
   }
   VectorType owned(owned_, comm_);

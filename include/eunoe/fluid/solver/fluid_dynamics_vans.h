@@ -127,6 +127,9 @@ private:
   void make_constraints(dealii::AffineConstraints<double> &constraints, double t,
                         bool homogeneous) const;
   void interpolate_void_fraction(double t);
+  /// Whether the values of the bcs of type function at time @p t differ from the present
+  /// inhomogeneities of nonzero_constraints_.
+  bool inlet_values_changed(double t) const;
   void assemble(bool assemble_matrix);
   unsigned int solve_linear(bool new_matrix);
   unsigned int solve_nonlinear();
