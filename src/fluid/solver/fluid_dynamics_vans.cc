@@ -293,6 +293,15 @@ void FluidDynamicsVANS<dim>::setup_schur()
           pressure_relevant_.add_index(dofs[i]);
     }
   pressure_relevant_.compress();
+  dof_component_.assign(relevant_.n_elements(), 0);
+  for (const auto &cell : dof_handler_.active_cell_iterators())
+    if (!cell->is_artificial())
+    {
+      cell->get_dof_indices(dofs);
+      for (unsigned int i = 0; i < dpc; ++i)
+        dof_component_[relevant_.index_within_set(dofs[i])] =
+            static_cast<unsigned char>(fe_->system_to_component_index(i).first);
+    }
   pressure_positions_.clear();
   for (const auto i : pressure_owned_)
     pressure_positions_.push_back(owned_.index_within_set(i));
@@ -565,9 +574,13 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
         ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
         ilu.relative_tolerance = ls.ilu_relative_tolerance;
         schur_preconditioner_ = std::make_unique<BlockSchurPreconditioner>();
-        schur_preconditioner_->initialize(system_matrix_, schur_matrix_, pressure_owned_,
-                                          pressure_relevant_, pressure_positions_, ilu,
-                                          amg);
+        schur_preconditioner_->initialize(
+            system_matrix_, schur_matrix_, pressure_owned_, pressure_positions_,
+            [this](const types::global_dof_index i) {
+              return static_cast<unsigned int>(
+                  dof_component_[relevant_.index_within_set(i)]);
+            },
+            dim, ilu, amg);
       }
       else
         schur_preconditioner_->recompute(true);

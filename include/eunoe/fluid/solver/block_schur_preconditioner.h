@@ -10,9 +10,10 @@
 // 1 in model B), with p = 0 where the boundary is natural. One application is the
 // block upper-triangular step with the velocity solve replaced by ILU of the whole J:
 //   z_p = S~^-1 r_p        (one AMG V-cycle on the assembled S~)
-//   z   = [0; z_p] + ILU(J)^-1 (r - J [0; z_p])
-// so that the ILU also corrects the pressure locally. J [0; z_p] uses a copy of the
-// pressure columns of J (a quarter of its entries).
+//   z   = [0; z_p] + ILU(J~)^-1 (r - J [0; z_p])
+// so that the ILU also corrects the pressure locally. J~ is J without the couplings of
+// different velocity components (small against the mass term); J [0; z_p] uses a copy of
+// the pressure columns of J (a quarter of its entries).
 //
 // The structure (ILU graph, AMG aggregates, the pressure-column graph) is built once by
 // initialize(); recompute() refreshes the values after a new Jacobian, the ILU
@@ -23,6 +24,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -48,14 +50,17 @@ public:
   /// @p system the Jacobian J; @p schur the pressure operator S~ with the rows
   /// @p pressure_owned (a subset of the system's owned dofs); @p pressure_positions the
   /// position of each of those dofs (in the order of @p pressure_owned) among the
-  /// system's locally owned dofs; @p pressure_relevant the pressure dofs among the
-  /// system's locally relevant ones. Both matrices must outlive this object.
-  void initialize(const dealii::TrilinosWrappers::SparseMatrix &system,
-                  const dealii::TrilinosWrappers::SparseMatrix &schur,
-                  const dealii::IndexSet &pressure_owned,
-                  const dealii::IndexSet &pressure_relevant,
-                  const std::vector<unsigned int> &pressure_positions, const ILUData &ilu,
-                  const dealii::TrilinosWrappers::PreconditionAMG::AdditionalData &amg);
+  /// system's locally owned dofs. Both matrices must outlive this object.
+  /// @p component gives the component (0..dim) of a locally relevant dof of the system,
+  /// @p pressure_component is dim.
+  void
+  initialize(const dealii::TrilinosWrappers::SparseMatrix &system,
+             const dealii::TrilinosWrappers::SparseMatrix &schur,
+             const dealii::IndexSet &pressure_owned,
+             const std::vector<unsigned int> &pressure_positions,
+             const std::function<unsigned int(dealii::types::global_dof_index)> &component,
+             unsigned int pressure_component, const ILUData &ilu,
+             const dealii::TrilinosWrappers::PreconditionAMG::AdditionalData &amg);
   /// New values in both matrices, the same sparsity: the AMG of S~ and the pressure
   /// columns are refreshed, the ILU factorisation only with @p refactor_ilu (its job, the
   /// mass-dominated local part, changes little from one Jacobian to the next, and the
@@ -65,13 +70,21 @@ public:
   void vmult(VectorType &dst, const VectorType &src) const;
 
 private:
-  void copy_pressure_columns();
+  /// A matrix holding some of J's entries (same rows and column map), with the index in
+  /// J's value array of each of its entries, so that new values are one gather.
+  struct FilteredCopy
+  {
+    std::unique_ptr<Epetra_CrsMatrix> matrix;
+    std::vector<int> source;
+    /// keep(local row, local column) says which entries to hold.
+    void build(const Epetra_CrsMatrix &J, const std::function<bool(int, int)> &keep);
+    void copy(const Epetra_CrsMatrix &J);
+  };
 
   const dealii::TrilinosWrappers::SparseMatrix *system_ = nullptr;
+  FilteredCopy ilu_matrix_, pressure_columns_;
   std::unique_ptr<Ifpack_Preconditioner> ilu_;
   dealii::TrilinosWrappers::PreconditionAMG amg_;
-  std::unique_ptr<Epetra_CrsMatrix> pressure_columns_;
-  std::vector<int> pressure_column_source_; ///< J's value index of each entry
   std::vector<unsigned int> positions_;
   mutable VectorType r_p_, z_p_, z_, w_;
 };

@@ -155,6 +155,7 @@ private:
   bool use_schur_ = false;
   dealii::IndexSet pressure_owned_, pressure_relevant_;
   std::vector<unsigned int> pressure_positions_;
+  std::vector<unsigned char> dof_component_; ///< per locally relevant dof
   dealii::AffineConstraints<double> schur_constraints_;
   dealii::TrilinosWrappers::SparseMatrix schur_matrix_;
   std::unique_ptr<BlockSchurPreconditioner> schur_preconditioner_;
