@@ -308,13 +308,7 @@ void FluidDynamicsVANS<dim>::setup_schur()
 
   // S~ carries the pressure's constraints (hanging nodes, periodicity, the pinned dof) and
   // p = 0 on the natural boundaries, where the do-nothing condition fixes the pressure.
-  schur_constraints_.clear();
-  schur_constraints_.reinit(relevant_);
-  DoFTools::make_hanging_node_constraints(dof_handler_, schur_constraints_);
-  for (const auto &bc : prm_.boundary_conditions.conditions)
-    if (bc.type == BoundaryType::periodic)
-      DoFTools::make_periodicity_constraints(dof_handler_, bc.id, bc.periodic_id,
-                                             bc.periodic_direction, schur_constraints_);
+  make_mesh_constraints(schur_constraints_);
   const Functions::ZeroFunction<dim> zero(dim + 1);
   for (const auto id : natural_ids_)
     VectorTools::interpolate_boundary_values(*mapping_, dof_handler_, id, zero,
@@ -342,8 +336,8 @@ void FluidDynamicsVANS<dim>::setup_schur()
 }
 
 template <int dim>
-void FluidDynamicsVANS<dim>::make_constraints(AffineConstraints<double> &constraints,
-                                              const double t, const bool homogeneous) const
+void FluidDynamicsVANS<dim>::make_mesh_constraints(
+    AffineConstraints<double> &constraints) const
 {
   constraints.clear();
   constraints.reinit(relevant_);
@@ -352,6 +346,13 @@ void FluidDynamicsVANS<dim>::make_constraints(AffineConstraints<double> &constra
     if (bc.type == BoundaryType::periodic)
       DoFTools::make_periodicity_constraints(dof_handler_, bc.id, bc.periodic_id,
                                              bc.periodic_direction, constraints);
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::make_constraints(AffineConstraints<double> &constraints,
+                                              const double t, const bool homogeneous) const
+{
+  make_mesh_constraints(constraints);
   // Dirichlet before slip: deal.II skips dofs already constrained, so the edges shared
   // by an inlet and a slip wall keep the full inlet velocity.
   const FEValuesExtractors::Vector velocities(0);

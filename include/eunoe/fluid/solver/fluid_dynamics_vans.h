@@ -124,6 +124,8 @@ private:
   void make_grid();
   void setup_dofs();
   void setup_schur();
+  /// Clears @p constraints and adds those of the mesh: hanging nodes and periodicity.
+  void make_mesh_constraints(dealii::AffineConstraints<double> &constraints) const;
   void make_constraints(dealii::AffineConstraints<double> &constraints, double t,
                         bool homogeneous) const;
   void interpolate_void_fraction(double t);
