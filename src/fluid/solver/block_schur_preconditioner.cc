@@ -120,15 +120,12 @@ void BlockSchurPreconditioner::initialize(
   w_.reinit(z_);
 }
 
-void BlockSchurPreconditioner::recompute(const bool refactor_ilu)
+void BlockSchurPreconditioner::recompute()
 {
   const Epetra_CrsMatrix &J = system_->trilinos_matrix();
   pressure_columns_.copy(J);
-  if (refactor_ilu)
-  {
-    ilu_matrix_.copy(J);
-    AssertThrow(ilu_->Compute() == 0, ExcMessage("Ifpack ILU: Compute failed"));
-  }
+  ilu_matrix_.copy(J);
+  AssertThrow(ilu_->Compute() == 0, ExcMessage("Ifpack ILU: Compute failed"));
   amg_.reinit();
 }
 

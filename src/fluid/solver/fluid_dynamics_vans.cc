@@ -281,7 +281,10 @@ void FluidDynamicsVANS<dim>::setup_schur()
 {
   const ComponentMask pmask = fe_->component_mask(FEValuesExtractors::Scalar(dim));
   pressure_owned_ = DoFTools::extract_dofs(dof_handler_, pmask);
+  // One pass over the owned and ghost cells: the component of each relevant dof, and the
+  // relevant pressure dofs.
   pressure_relevant_ = IndexSet(dof_handler_.n_dofs());
+  dof_component_.assign(relevant_.n_elements(), 0);
   const unsigned int dpc = fe_->n_dofs_per_cell();
   std::vector<types::global_dof_index> dofs(dpc), pdofs;
   for (const auto &cell : dof_handler_.active_cell_iterators())
@@ -289,19 +292,14 @@ void FluidDynamicsVANS<dim>::setup_schur()
     {
       cell->get_dof_indices(dofs);
       for (unsigned int i = 0; i < dpc; ++i)
-        if (fe_->system_to_component_index(i).first == dim)
+      {
+        const unsigned int c = fe_->system_to_component_index(i).first;
+        dof_component_[relevant_.index_within_set(dofs[i])] = static_cast<unsigned char>(c);
+        if (c == dim)
           pressure_relevant_.add_index(dofs[i]);
+      }
     }
   pressure_relevant_.compress();
-  dof_component_.assign(relevant_.n_elements(), 0);
-  for (const auto &cell : dof_handler_.active_cell_iterators())
-    if (!cell->is_artificial())
-    {
-      cell->get_dof_indices(dofs);
-      for (unsigned int i = 0; i < dpc; ++i)
-        dof_component_[relevant_.index_within_set(dofs[i])] =
-            static_cast<unsigned char>(fe_->system_to_component_index(i).first);
-    }
   pressure_positions_.clear();
   for (const auto i : pressure_owned_)
     pressure_positions_.push_back(owned_.index_within_set(i));
@@ -551,6 +549,32 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
       std::max(ls.relative_residual * system_rhs_.l2_norm(), ls.minimum_residual);
   SolverControl control(ls.max_iterations, tol, false, false);
   newton_update_ = 0;
+  // A GMRES that stops at max iters leaves its last iterate: Newton goes on with it.
+  const auto solve_or_warn = [&](const auto &solve)
+  {
+    try
+    {
+      solve();
+    }
+    catch (const SolverControl::NoConvergence &e)
+    {
+      pcout_ << "  warning: GMRES did not converge in " << e.last_step
+             << " iterations (residual " << e.last_residual << ")" << std::endl;
+    }
+  };
+  // The ML parameters of the linear solver subsection; elliptic for the pressure operator
+  // of schur, non-symmetric for the whole Jacobian (amg).
+  const auto amg_data = [&](const bool elliptic)
+  {
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic = elliptic;
+    data.higher_order_elements = prm_.fem.velocity_order > 1;
+    data.n_cycles = ls.amg_n_cycles;
+    data.w_cycle = ls.amg_w_cycles;
+    data.aggregation_threshold = ls.amg_aggregation_threshold;
+    data.smoother_sweeps = ls.amg_smoother_sweeps;
+    return data;
+  };
   if (ls.method == "direct")
   {
     TrilinosWrappers::SolverDirect solver(control);
@@ -563,13 +587,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
       TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
       if (!schur_preconditioner_)
       {
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-        amg.elliptic = true;
-        amg.higher_order_elements = prm_.fem.velocity_order > 1;
-        amg.n_cycles = ls.amg_n_cycles;
-        amg.w_cycle = ls.amg_w_cycles;
-        amg.aggregation_threshold = ls.amg_aggregation_threshold;
-        amg.smoother_sweeps = ls.amg_smoother_sweeps;
+        const auto amg = amg_data(true);
         BlockSchurPreconditioner::ILUData ilu;
         ilu.fill = ls.ilu_fill;
         ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
@@ -584,21 +602,16 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
             dim, ilu, amg);
       }
       else
-        schur_preconditioner_->recompute(true);
+        schur_preconditioner_->recompute();
     }
     // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
     // application of the preconditioner at the end of each solve.
     SolverFGMRES<VectorType> solver(
         control, typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
-    try
-    {
-      solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
-    }
-    catch (const SolverControl::NoConvergence &e)
-    {
-      pcout_ << "  warning: GMRES did not converge in " << e.last_step
-             << " iterations (residual " << e.last_residual << ")" << std::endl;
-    }
+    solve_or_warn(
+        [&] {
+          solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
+        });
   }
   else
   {
@@ -607,13 +620,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
       TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
       if (ls.preconditioner == "amg")
       {
-        TrilinosWrappers::PreconditionAMG::AdditionalData data;
-        data.elliptic = false;
-        data.higher_order_elements = prm_.fem.velocity_order > 1;
-        data.n_cycles = ls.amg_n_cycles;
-        data.w_cycle = ls.amg_w_cycles;
-        data.aggregation_threshold = ls.amg_aggregation_threshold;
-        data.smoother_sweeps = ls.amg_smoother_sweeps;
+        auto data = amg_data(false);
         data.smoother_overlap = ls.amg_smoother_overlap;
         data.smoother_type = "ILU";
         data.coarse_type = "ILU";
@@ -636,15 +643,9 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
     TrilinosWrappers::SolverGMRES solver(
         control,
         TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
-    try
-    {
-      solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_);
-    }
-    catch (const SolverControl::NoConvergence &e)
-    {
-      pcout_ << "  warning: GMRES did not converge in " << e.last_step
-             << " iterations (residual " << e.last_residual << ")" << std::endl;
-    }
+    solve_or_warn(
+        [&]
+        { solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_); });
   }
   if (ls.verbose)
     pcout_ << "    linear solver: " << control.last_step() << " iterations, residual "

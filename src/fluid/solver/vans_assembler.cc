@@ -102,7 +102,6 @@ void VANSAssembler<dim>::reinit(
   std::vector<types::global_dof_index> dofs(nd), edofs(n), fdofs(dim * n);
   unsigned int c = 0, n_fast = 0;
   csr_pos_.clear();
-  n_slow_ = 0;
   for (const auto &cell : system.active_cell_iterators())
   {
     if (!cell->is_locally_owned())
@@ -173,14 +172,12 @@ void VANSAssembler<dim>::reinit(
       else
         csr_pos_.resize(base);
     }
-    if (!fast)
-      ++n_slow_;
     ++c;
   }
 
   x_.assign(nd, 0.);
-  x1_.assign(nd, 0.);
-  x2_.assign(nd, 0.);
+  x1_.assign(dim * n, 0.); // velocity only
+  x2_.assign(dim * n, 0.);
   e_.assign(n, 0.);
   e1_.assign(n, 0.);
   e2_.assign(n, 0.);

@@ -16,8 +16,8 @@
 // the pressure columns of J (a quarter of its entries).
 //
 // The structure (ILU graph, AMG aggregates, the pressure-column graph) is built once by
-// initialize(); recompute() refreshes the values after a new Jacobian, the ILU
-// factorisation only when asked.
+// initialize(); recompute() refreshes the values after a new Jacobian (the ILU's numerical
+// factorisation, the AMG on the old aggregates, the copied entries).
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -61,11 +61,8 @@ public:
              const std::function<unsigned int(dealii::types::global_dof_index)> &component,
              unsigned int pressure_component, const ILUData &ilu,
              const dealii::TrilinosWrappers::PreconditionAMG::AdditionalData &amg);
-  /// New values in both matrices, the same sparsity: the AMG of S~ and the pressure
-  /// columns are refreshed, the ILU factorisation only with @p refactor_ilu (its job, the
-  /// mass-dominated local part, changes little from one Jacobian to the next, and the
-  /// numerical factorisation is the most expensive part of the set-up).
-  void recompute(bool refactor_ilu);
+  /// New values in both matrices, the same sparsity.
+  void recompute();
 
   void vmult(VectorType &dst, const VectorType &src) const;
 

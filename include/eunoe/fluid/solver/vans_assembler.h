@@ -74,17 +74,13 @@ public:
                 dealii::TrilinosWrappers::SparseMatrix *schur,
                 const dealii::AffineConstraints<double> *schur_constraints);
 
-  unsigned int n_cells() const { return n_cells_; }
-  /// Cells assembled through the constraint-aware path (constrained or off-rank unknowns).
-  unsigned int n_constrained_cells() const { return n_slow_; }
-
 private:
   void cell_kernel(unsigned int cell, const Input &in, bool matrix, bool schur);
   void scatter_slow(unsigned int cell, bool matrix, VectorType &residual,
                     dealii::TrilinosWrappers::SparseMatrix *A);
 
   const dealii::AffineConstraints<double> *constraints_ = nullptr;
-  unsigned int n_ = 0, nq_ = 0, nd_ = 0, n_cells_ = 0, n_slow_ = 0;
+  unsigned int n_ = 0, nq_ = 0, nd_ = 0, n_cells_ = 0;
   std::vector<double> shape_;              ///< N_s at q: [q][s] (the same on every cell)
   std::vector<double> grad_;               ///< [cell][q][d][s]
   std::vector<double> lap_;                ///< [cell][q][s]
