@@ -11,3 +11,19 @@ add_test(NAME dem_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad-input/run-bad-input.sh
                  $<TARGET_FILE:eunoe-particles> ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
 set_tests_properties(dem_bad_input PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+
+# Contact histories across an insertion step, several ranks vs 1 (issue 10, item 1).
+foreach(_n 2 3)
+  eunoe_add_test(NAME dem_mpi_insertion_histories_${_n} SOURCES mpi_insertion_histories.cc
+                 LIBRARIES core dem RANKS ${_n})
+endforeach()
+
+# Restart in the middle of a settled bed's contacts, 1 and 2 ranks (issue 10, item 2).
+eunoe_add_test(NAME dem_restart_settled_bed_1 SOURCES restart_settled_bed.cc
+               LIBRARIES core dem)
+eunoe_add_test(NAME dem_restart_settled_bed_2 SOURCES restart_settled_bed.cc
+               LIBRARIES core dem RANKS 2)
+
+# Simulated time across a restart with another time step; a time end that is not a
+# multiple of the time step (issue 10, item 3; issue 9 section 3).
+eunoe_add_test(NAME dem_restart_time_step SOURCES restart_time_step.cc LIBRARIES core dem)

@@ -1,6 +1,7 @@
 #pragma once
 // A small packing: particles of 3 mm inserted by the Appendix B.1 method (lattice with
-// random offsets) at the top of a 4 cm x 4 cm x 12 cm box, falling under gravity (-z).
+// random offsets) at the top of a 4 cm x 4 cm x 12 cm box (or between @p box_z_min and
+// @p box_z_max), falling under gravity (-z).
 
 #include "dem_test_tools.h"
 
@@ -8,7 +9,8 @@ namespace eunoe::dem::testing
 {
 inline std::string packing_text(unsigned long n, const std::string &output_path,
                                 const std::string &extra = "", unsigned long per_step = 300,
-                                unsigned int frequency = 5000)
+                                unsigned int frequency = 5000,
+                                double box_z_min = 0.06, double box_z_max = 0.118)
 {
   std::string text = "subsection simulation control\n  set time step = 2e-5\n"
                      "  set time end = 10\n  set log frequency = 100000000\n"
@@ -26,8 +28,12 @@ inline std::string packing_text(unsigned long n, const std::string &output_path,
           std::to_string(per_step) +
           "\n  set insertion frequency = " + std::to_string(frequency) +
           "\n  set insertion box minimum x = 0.002\n  set insertion box minimum y = 0.002\n"
-          "  set insertion box minimum z = 0.06\n  set insertion box maximum x = 0.038\n"
-          "  set insertion box maximum y = 0.038\n  set insertion box maximum z = 0.118\n"
+          "  set insertion box minimum z = " +
+          num(box_z_min) +
+          "\n  set insertion box maximum x = 0.038\n"
+          "  set insertion box maximum y = 0.038\n  set insertion box maximum z = " +
+          num(box_z_max) +
+          "\n"
           "  set insertion distance threshold = 1.3\n  set insertion random number range = "
           "0.3\n"
           "  set insertion random number seed = 19\nend\n";

@@ -23,15 +23,20 @@ inline double static_overlap()
                   2.0 / 3.0);
 }
 
-/// A solver with one sphere at @p z, velocity (vx, 0, 0), angular velocity (0, wy, 0).
-inline std::unique_ptr<DEMSolver>
-sphere_on_plane(double z, double vx, double wy, double e, double mu, double mur,
-                const std::string &rolling, const std::string &extra = "", double dt = 1e-5)
+/// The parameter text of one sphere at @p z, velocity (vx, 0, 0), angular velocity
+/// (0, wy, 0); @p control: the lines of subsection simulation control besides the time
+/// step.
+inline std::string sphere_on_plane_text(double z, double vx, double wy, double e, double mu,
+                                        double mur, const std::string &rolling,
+                                        const std::string &extra, double dt,
+                                        const std::string &control =
+                                            "  set time end = 10\n"
+                                            "  set log frequency = 100000000\n"
+                                            "  set output frequency = 0\n"
+                                            "  set output path = ./output-sphere/\n")
 {
-  std::string text = "subsection simulation control\n  set time step = " + num(dt) +
-                     "\n  set time end = 10\n  set log frequency = 100000000\n"
-                     "  set output frequency = 0\n  set output boundaries = false\n"
-                     "  set output path = ./output-sphere/\nend\n";
+  std::string text = "subsection simulation control\n  set time step = " + num(dt) + "\n" +
+                     control + "  set output boundaries = false\nend\n";
   text +=
       "subsection model parameters\n  set rolling resistance torque method = " + rolling +
       "\nend\n";
@@ -42,6 +47,16 @@ sphere_on_plane(double z, double vx, double wy, double e, double mu, double mur,
           "  set list y = 0\n  set list z = " +
           num(z) + "\n  set list velocity x = " + num(vx) +
           "\n  set list omega y = " + num(wy) + "\nend\n" + extra;
+  return text;
+}
+
+/// A solver (set up) with one sphere at @p z, velocity (vx, 0, 0), angular velocity
+/// (0, wy, 0).
+inline std::unique_ptr<DEMSolver>
+sphere_on_plane(double z, double vx, double wy, double e, double mu, double mur,
+                const std::string &rolling, const std::string &extra = "", double dt = 1e-5)
+{
+  const std::string text = sphere_on_plane_text(z, vx, wy, e, mu, mur, rolling, extra, dt);
   auto solver = std::make_unique<DEMSolver>(MPI_COMM_SELF);
   solver->set_parameters(parameters_from(text, "sphere.prm"));
   solver->setup();
