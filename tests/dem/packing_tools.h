@@ -9,8 +9,8 @@ namespace eunoe::dem::testing
 {
 inline std::string packing_text(unsigned long n, const std::string &output_path,
                                 const std::string &extra = "", unsigned long per_step = 300,
-                                unsigned int frequency = 5000,
-                                double box_z_min = 0.06, double box_z_max = 0.118)
+                                unsigned int frequency = 5000, double box_z_min = 0.06,
+                                double box_z_max = 0.118)
 {
   std::string text = "subsection simulation control\n  set time step = 2e-5\n"
                      "  set time end = 10\n  set log frequency = 100000000\n"

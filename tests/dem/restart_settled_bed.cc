@@ -22,12 +22,12 @@ namespace
 {
 std::string case_text(const std::string &path, bool restart)
 {
-  std::string text = packing_text(300, path,
-                                  std::string("subsection restart\n  set checkpoint = true\n"
-                                              "  set frequency = 8000\n  set restart = ") +
-                                      (restart ? "true" : "false") +
-                                      "\n  set filename = bed\nend\n",
-                                  300, 5000, 0.03, 0.06);
+  std::string text =
+      packing_text(300, path,
+                   std::string("subsection restart\n  set checkpoint = true\n"
+                               "  set frequency = 8000\n  set restart = ") +
+                       (restart ? "true" : "false") + "\n  set filename = bed\nend\n",
+                   300, 5000, 0.03, 0.06);
   const std::string dynamic = "set load balance method = dynamic";
   text.replace(text.find(dynamic), dynamic.size(),
                "set load balance method = frequent\n    set frequency = 1000");
@@ -67,7 +67,8 @@ int main(int argc, char **argv)
   const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
   const std::string tag = std::to_string(n_ranks);
-  const std::string dir_a = "output-restart-bed-a-" + tag, dir_b = "output-restart-bed-b-" + tag;
+  const std::string dir_a = "output-restart-bed-a-" + tag,
+                    dir_b = "output-restart-bed-b-" + tag;
   if (rank == 0)
   {
     fs::remove_all(dir_a);
@@ -108,8 +109,8 @@ int main(int argc, char **argv)
     }
     std::cout << "at the checkpoint (step 8000): " << contacts << " particle contacts, "
               << wall_contacts << " wall contacts; histories in the checkpoint: " << pair_h
-              << " particle (counted from both sides; " << cross
-              << " across a slab cut), " << wall_h << " wall\n";
+              << " particle (counted from both sides; " << cross << " across a slab cut), "
+              << wall_h << " wall\n";
     check("the checkpoint is in the middle of the bed's contacts (> 300 particle, > 50 "
           "wall contacts with their histories)",
           contacts > 300 && wall_contacts > 50 && pair_h > 600 && wall_h > 50);
@@ -141,7 +142,8 @@ int main(int argc, char **argv)
     }
     check("the same 300 particles", same_ids);
     std::cout << "largest difference of x, v or omega at step 12000: " << max_diff << "\n";
-    check("restarted run identical to the uninterrupted run (bit for bit)", max_diff == 0.0);
+    check("restarted run identical to the uninterrupted run (bit for bit)",
+          max_diff == 0.0);
   }
   return report();
 }

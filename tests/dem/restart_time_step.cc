@@ -50,28 +50,28 @@ int main(int argc, char **argv)
       const std::string restart = "subsection restart\n  set checkpoint = true\n"
                                   "  set frequency = 10000\n  set filename = dt\nend\n";
       DEMSolver a(MPI_COMM_SELF);
-      a.set_parameters(parameters_from(
-          sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0, "no_resistance", wall + restart,
-                               1e-5, control("10", 0, path)),
-          "a.prm"));
+      a.set_parameters(parameters_from(sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0,
+                                                            "no_resistance", wall + restart,
+                                                            1e-5, control("10", 0, path)),
+                                       "a.prm"));
       a.setup();
       a.advance(10000);
     }
     const std::string restart = "subsection restart\n  set restart = true\n"
                                 "  set filename = dt\nend\n";
     DEMSolver b(MPI_COMM_SELF);
-    b.set_parameters(parameters_from(sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0,
-                                                          "no_resistance", wall + restart,
-                                                          2e-5, control("10", 0, path)),
-                                     "b.prm"));
+    b.set_parameters(
+        parameters_from(sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0, "no_resistance",
+                                             wall + restart, 2e-5, control("10", 0, path)),
+                        "b.prm"));
     b.setup();
     std::cout << "restarted at step " << b.step() << ", t = " << b.time() << " s\n";
     check_close("time after the restart with dt = 2e-5 s (s)", b.time(), 0.1, 1e-14);
     b.advance(2400);
     check_close("time 2400 steps of 2e-5 s later (s)", b.time(), 0.148, 1e-12);
     const auto &p = b.particles();
-    check_close("at 0.148 s the floating wall still holds the sphere: height (m)",
-                p.x[0].z, z0, 1e-4);
+    check_close("at 0.148 s the floating wall still holds the sphere: height (m)", p.x[0].z,
+                z0, 1e-4);
     b.advance(7600);
     check_close("time at the end (s)", b.time(), 0.3, 1e-12);
     check_close("after the wall's end time (0.15 s) the sphere rests on the floor: "
@@ -82,10 +82,10 @@ int main(int argc, char **argv)
     const std::string path = "./output-time-end/";
     fs::remove_all(path);
     DEMSolver s(MPI_COMM_SELF);
-    s.set_parameters(parameters_from(sphere_on_plane_text(0.05, 0, 0, 0.5, 0.1, 0.0,
-                                                          "no_resistance", "", 1e-4,
-                                                          control("0.01234", 50, path)),
-                                     "end.prm"));
+    s.set_parameters(
+        parameters_from(sphere_on_plane_text(0.05, 0, 0, 0.5, 0.1, 0.0, "no_resistance", "",
+                                             1e-4, control("0.01234", 50, path)),
+                        "end.prm"));
     std::ostringstream log;
     auto *old = std::cout.rdbuf(log.rdbuf());
     s.run();

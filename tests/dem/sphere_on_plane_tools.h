@@ -26,14 +26,13 @@ inline double static_overlap()
 /// The parameter text of one sphere at @p z, velocity (vx, 0, 0), angular velocity
 /// (0, wy, 0); @p control: the lines of subsection simulation control besides the time
 /// step.
-inline std::string sphere_on_plane_text(double z, double vx, double wy, double e, double mu,
-                                        double mur, const std::string &rolling,
-                                        const std::string &extra, double dt,
-                                        const std::string &control =
-                                            "  set time end = 10\n"
-                                            "  set log frequency = 100000000\n"
-                                            "  set output frequency = 0\n"
-                                            "  set output path = ./output-sphere/\n")
+inline std::string
+sphere_on_plane_text(double z, double vx, double wy, double e, double mu, double mur,
+                     const std::string &rolling, const std::string &extra, double dt,
+                     const std::string &control = "  set time end = 10\n"
+                                                  "  set log frequency = 100000000\n"
+                                                  "  set output frequency = 0\n"
+                                                  "  set output path = ./output-sphere/\n")
 {
   std::string text = "subsection simulation control\n  set time step = " + num(dt) + "\n" +
                      control + "  set output boundaries = false\nend\n";
