@@ -175,13 +175,19 @@ void DEMSolver::print_summary() const
 void DEMSolver::insert_particles()
 {
   const auto batch = insertion->generate(step_number, inserted);
+  // The new particles go right after the owned ones, where the ghosts are: collect the
+  // histories into the per-particle records while the lists still refer to the ghosts,
+  // and empty the lists (the rebuild that follows restores the histories from the
+  // records). On one rank there are no ghosts, but the same order is kept.
+  records = NeighborSearch::collect_records(p, pairs, wall_contacts);
+  pairs.clear();
+  wall_contacts.clear();
+  p.truncate_to_owned();
   for (const auto &np : batch)
   {
     const std::int64_t id = next_id++;
     if (decomposition.owner(np.x) != decomposition.rank())
       continue;
-    // Keep the owned block contiguous: drop ghosts first (rebuild follows).
-    p.truncate_to_owned();
     p.push_back(id, np.type, np.x, np.v, np.omega, 0.5 * np.diameter,
                 prm.physical_properties.types[np.type].density);
     p.n_owned = p.size();
