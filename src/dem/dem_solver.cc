@@ -133,7 +133,7 @@ void DEMSolver::setup()
     if (prm.simulation_control.output_boundaries)
       output.write_boundary(surfaces);
     if (prm.simulation_control.output_frequency > 0)
-      output.write(p, time());
+      write_output();
   }
   log_clock = std::chrono::steady_clock::now();
   log_step = step_number;
@@ -159,9 +159,13 @@ void DEMSolver::print_summary() const
      << "  time step            " << dt << " s = " << std::setprecision(3)
      << 100 * dt / rayleigh_time_step() << " % of the Rayleigh time step "
      << rayleigh_time_step() << " s\n"
-     << "  time end             " << sc.time_end << " s ("
-     << static_cast<unsigned long>(std::llround(sc.time_end / dt)) << " steps)\n"
-     << "  contact model        " << contact_model->description() << "\n"
+     << "  time end             " << std::setprecision(12) << sc.time_end << " s ("
+     << steps_to_end(0.0).first << " steps of " << dt << " s";
+  if (steps_to_end(0.0).second > 0)
+    os << " and a last one shortened to " << steps_to_end(0.0).second
+       << " s: time end is not a multiple of the time step";
+  os << std::setprecision(6) << ")\n";
+  os << "  contact model        " << contact_model->description() << "\n"
      << "  integrator           " << integrator->name() << "\n"
      << "  contact search       " << prm.model.contact_detection.method << ", skin " << skin
      << " m (neighborhood threshold " << prm.model.contact_detection.neighborhood_threshold
@@ -290,80 +294,124 @@ void DEMSolver::schedule_load_balancing()
   }
 }
 
+std::optional<dealii::TimerOutput::Scope> DEMSolver::section(const char *name) const
+{
+  // A section of the step, timed when subsection timer asks for it.
+  return timer ? std::make_optional<dealii::TimerOutput::Scope>(*timer, name)
+               : std::nullopt;
+}
+
+void DEMSolver::write_output()
+{
+  output.write(p, time());
+  last_output_step = step_number;
+}
+
 void DEMSolver::advance(unsigned long n_steps)
 {
-  const auto &sc = prm.simulation_control;
-  const double dt = sc.time_step;
-  const bool constant_search = prm.model.contact_detection.method == "constant";
-  const unsigned int search_freq = prm.model.contact_detection.frequency;
-  // A section of the step, timed when subsection timer asks for it.
-  auto section = [this](const char *name)
-  {
-    return timer ? std::make_optional<dealii::TimerOutput::Scope>(*timer, name)
-                 : std::nullopt;
-  };
   for (unsigned long s = 0; s < n_steps; ++s)
+    advance_one(prm.simulation_control.time_step);
+}
+
+void DEMSolver::advance_one(double h)
+{
+  const auto &sc = prm.simulation_control;
   {
-    {
-      const auto t = section("integration");
-      integrator->before_forces(p, dt);
-    }
-    {
-      const auto t = section("contact search and ghosts");
-      if (!need_rebuild)
-        need_rebuild = constant_search ? step_number % search_freq == 0
-                                       : displacement_exceeds_half_skin();
-      if (need_rebuild)
-        rebuild();
-      else
-        decomposition.update_ghosts(p);
-    }
-    {
-      const auto t = section("contact forces");
-      compute_forces(dt);
-    }
-    {
-      const auto t = section("integration");
-      integrator->after_forces(p, dt);
-    }
-    ++step_number;
-    log_particle_steps += p.n_owned;
-    walls.update_activity(time());
-    if (!insertion->finished(inserted) && insertion->is_insertion_step(step_number))
-    {
-      const auto t = section("insertion");
-      insert_particles();
-    }
-    schedule_load_balancing();
-    if (step_number % sc.log_frequency == 0)
-    {
-      log_progress();
-      if (timer && prm.timer.type == "iteration")
-        timer->print_summary();
-    }
-    if (sc.output_frequency > 0 && step_number % sc.output_frequency == 0)
-    {
-      const auto t = section("output");
-      output.write(p, time());
-    }
-    if (prm.restart.checkpoint && step_number % prm.restart.frequency == 0)
-    {
-      const auto t = section("checkpoint");
-      checkpoint();
-    }
+    const auto t = section("integration");
+    integrator->before_forces(p, h);
   }
+  {
+    const auto t = section("contact search and ghosts");
+    if (!need_rebuild)
+      need_rebuild = prm.model.contact_detection.method == "constant"
+                         ? step_number % prm.model.contact_detection.frequency == 0
+                         : displacement_exceeds_half_skin();
+    if (need_rebuild)
+      rebuild();
+    else
+      decomposition.update_ghosts(p);
+  }
+  {
+    const auto t = section("contact forces");
+    compute_forces(h);
+  }
+  {
+    const auto t = section("integration");
+    integrator->after_forces(p, h);
+  }
+  if (h != sc.time_step)
+  {
+    time_origin = time() + h;
+    step_origin = step_number + 1;
+  }
+  ++step_number;
+  log_particle_steps += p.n_owned;
+  walls.update_activity(time());
+  if (!insertion->finished(inserted) && insertion->is_insertion_step(step_number))
+  {
+    const auto t = section("insertion");
+    insert_particles();
+  }
+  schedule_load_balancing();
+  if (step_number % sc.log_frequency == 0)
+  {
+    log_progress();
+    if (timer && prm.timer.type == "iteration")
+      timer->print_summary();
+  }
+  if (sc.output_frequency > 0 && step_number % sc.output_frequency == 0)
+  {
+    const auto t = section("output");
+    write_output();
+  }
+  if (prm.restart.checkpoint && step_number % prm.restart.frequency == 0)
+  {
+    const auto t = section("checkpoint");
+    checkpoint();
+  }
+}
+
+std::pair<unsigned long, double> DEMSolver::steps_to_end(double t) const
+{
+  // Full steps of dt, then one shorter step that ends at time end exactly (Lethe's
+  // transient time control shortens its last step the same way). A remainder within
+  // 1e-9 dt of 0 or of dt is round-off of a time end that is a multiple of dt.
+  const double dt = prm.simulation_control.time_step;
+  const double remaining = prm.simulation_control.time_end - t;
+  if (remaining <= 1e-9 * dt)
+    return {0, 0.0};
+  auto n = static_cast<unsigned long>(std::floor(remaining / dt));
+  double last = remaining - n * dt;
+  if (last >= (1 - 1e-9) * dt)
+  {
+    ++n;
+    last = 0;
+  }
+  else if (last <= 1e-9 * dt)
+    last = 0;
+  return {n, last};
 }
 
 void DEMSolver::run()
 {
   setup();
-  const double dt = prm.simulation_control.time_step;
-  const auto end_step =
-      static_cast<unsigned long>(std::llround(prm.simulation_control.time_end / dt));
+  const auto &sc = prm.simulation_control;
+  const auto [n_full, last] = steps_to_end(time());
   const unsigned long first = step_number;
   const auto start = std::chrono::steady_clock::now();
-  if (end_step > step_number)
-    advance(end_step - step_number);
+  advance(n_full);
+  if (last > 0)
+  {
+    const double t_end = time() + last;
+    advance_one(last);
+    time_origin = t_end; // exactly time end, whatever the round-off of the sum
+  }
+  // The last step's state is always written (unless output is off).
+  if (sc.output_frequency > 0 && last_output_step != step_number)
+  {
+    const auto t = section("output");
+    write_output();
+  }
   const double loop =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const unsigned long n = n_global_particles();
@@ -372,8 +420,13 @@ void DEMSolver::run()
   if (rank == 0)
   {
     std::ostringstream os;
-    os << "Finished at t = " << time() << " s: " << n << " particles, " << lost
-       << " removed (left the domain), " << n_rebuilds << " neighbour-list rebuilds\n"
+    os << "Finished at t = " << std::setprecision(12) << time() << " s after "
+       << step_number << " steps";
+    if (last > 0)
+      os << " (the last one shortened to " << last
+         << " s: time end is not a multiple of the time step)";
+    os << ": " << n << " particles, " << lost << " removed (left the domain), "
+       << n_rebuilds << " neighbour-list rebuilds\n"
        << "Time loop: " << std::setprecision(6) << loop << " s for " << step_number - first
        << " steps, " << std::setprecision(4)
        << (loop > 0 ? static_cast<double>(n) * (step_number - first) / loop : 0.0)
@@ -452,6 +505,10 @@ void DEMSolver::restart_from(const std::string &file)
           decomposition.set_cuts(header.cuts);
       });
   step_number = h.step;
+  // The saved time, not step x dt: the restart may use another time step.
+  time_origin = h.time;
+  step_origin = h.step;
+  last_output_step = h.step;
   next_id = h.next_id;
   inserted = h.inserted;
   inserted.resize(prm.physical_properties.types.size(), 0);
@@ -463,8 +520,14 @@ void DEMSolver::restart_from(const std::string &file)
   rebalance_due = !same_ranks;
   rebuild();
   if (rank == 0)
-    std::cout << "Restarted from " << file << " at t = " << time() << " s (step "
-              << step_number << ")\n";
+  {
+    const auto [n_full, last] = steps_to_end(time());
+    std::cout << "Restarted from " << file << " at t = " << std::setprecision(12) << time()
+              << " s (step " << step_number << "); " << n_full << " steps of "
+              << prm.simulation_control.time_step << " s"
+              << (last > 0 ? " and a shortened one" : "") << " to time end\n"
+              << std::setprecision(6);
+  }
 }
 
 unsigned long DEMSolver::n_global_particles() const

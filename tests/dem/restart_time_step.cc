@@ -4,7 +4,8 @@
 //    with dt = 1e-5 s writes a checkpoint at step 10000 (t = 0.1 s); the restart uses
 //    dt = 2e-5 s. The restarted run is at t = 0.1 s (not 10000 x 2e-5 = 0.2 s), the wall
 //    still holds the sphere at 0.148 s (2400 steps later), and after 0.15 s the sphere
-//    falls through onto the floor (2 cm in 0.064 s), resting there at 0.3 s.
+//    falls through onto the floor (2 cm in 0.064 s), resting there at 0.5 s (the bounces
+//    with e = 0.5 last about 2 v / g = 0.13 s).
 // 2. time end = 0.01234 s with dt = 1e-4 s, a free fall without contact: the run ends at
 //    t = 0.01234 s exactly, after 123 full steps and one shortened to 4e-5 s (Lethe's
 //    transient time control does the same), logs the end time and the step count, writes
@@ -72,8 +73,8 @@ int main(int argc, char **argv)
     const auto &p = b.particles();
     check_close("at 0.148 s the floating wall still holds the sphere: height (m)", p.x[0].z,
                 z0, 1e-4);
-    b.advance(7600);
-    check_close("time at the end (s)", b.time(), 0.3, 1e-12);
+    b.advance(17600);
+    check_close("time at the end (s)", b.time(), 0.5, 1e-12);
     check_close("after the wall's end time (0.15 s) the sphere rests on the floor: "
                 "height (m)",
                 p.x[0].z, r - static_overlap(), 1e-4);
@@ -102,10 +103,10 @@ int main(int argc, char **argv)
               log.str().find("124 steps") != std::string::npos);
     check("the log says that the last step was shortened",
           log.str().find("shortened") != std::string::npos);
-    std::ifstream pvd(path + "out.pvd");
+    std::ifstream pvd(path + "out_particles.pvd");
     std::stringstream pvd_text;
     pvd_text << pvd.rdbuf();
-    check("the last step's output is written (out.pvd has t = 0.01234)",
+    check("the last step's output is written (out_particles.pvd has t = 0.01234)",
           pvd_text.str().find("timestep=\"0.01234\"") != std::string::npos);
   }
   return report();

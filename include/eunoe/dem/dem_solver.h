@@ -20,6 +20,8 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <utility>
 
 namespace eunoe::dem
 {
@@ -49,7 +51,12 @@ public:
 
   // State and global diagnostics (collective where they reduce over ranks).
   const ParticleStorage &particles() const { return p; }
-  double time() const { return step_number * prm.simulation_control.time_step; }
+  /// Simulated time: carried in the checkpoint (a restart with another time step goes
+  /// on from the saved time), plus the steps since of the current time step.
+  double time() const
+  {
+    return time_origin + (step_number - step_origin) * prm.simulation_control.time_step;
+  }
   unsigned long step() const { return step_number; }
   unsigned long n_global_particles() const;
   double kinetic_energy() const; ///< translational + rotational (J)
@@ -84,6 +91,12 @@ private:
   RecordTable records;
 
   unsigned long step_number = 0;
+  /// time() = time_origin + (step_number - step_origin) dt: set by a restart and by a
+  /// step shorter than dt (the last one, when time end is not a multiple of dt).
+  double time_origin = 0;
+  unsigned long step_origin = 0;
+  /// The step of the last particle output (the run's last step is always written).
+  unsigned long last_output_step = 0;
   std::int64_t next_id = 0;
   std::vector<unsigned long> inserted;
   unsigned long lost = 0;
@@ -101,6 +114,12 @@ private:
   unsigned long log_step = 0;
   double log_particle_steps = 0;
 
+  /// One time step of length @p h (dt, or less for the last step of run()).
+  void advance_one(double h);
+  /// The steps from @p t to time end: full steps of dt and a last shorter one (0: none).
+  std::pair<unsigned long, double> steps_to_end(double t) const;
+  std::optional<dealii::TimerOutput::Scope> section(const char *name) const;
+  void write_output();
   void insert_particles();
   void rebuild();
   void compute_forces(double history_dt);
