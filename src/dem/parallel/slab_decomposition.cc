@@ -79,7 +79,7 @@ void SlabDecomposition::rebalance(const ParticleStorage &p)
     const double target = static_cast<double>(total) * r / size;
     while (b < nb && acc + hist[b] < target)
       acc += hist[b++];
-    c[r] = lo + w * (b + (hist[b] > 0 && b < nb ? (target - acc) / hist[b] : 0.0));
+    c[r] = lo + w * (b + (b < nb && hist[b] > 0 ? (target - acc) / hist[b] : 0.0));
   }
   // Keep every inner slab at least min_thick thick (ghosts from neighbours only).
   for (unsigned int r = 2; r < size; ++r)
