@@ -3,7 +3,7 @@
 # (../shared/reference/prm/thesis-B1-dem-packing-alumina.prm: 72,400 alumina particles
 # poured in two batches into the 10 cm column, 2.5 s of 5e-6 s steps, output and
 # checkpoints every 20,000 steps). Target: under 60 minutes on 2 ranks (Lethe: 57 minutes
-# on 16 cores, its documentation). Appends a row to benchmarks/RESULTS.md.
+# on 16 cores, its documentation). Appends a row to its table in benchmarks/RESULTS.md.
 # Usage: run.sh [ranks]  (default 2); env EUNOE_PARTICLES selects the binary.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -35,5 +35,6 @@ The thesis's packing file verbatim: 72,400 alumina particles, 2.5 s, dt = 5e-6 s
 |---|---|---|---|---|---|
 HDR
 fi
-echo "| $(date -u +%Y-%m-%d) | $(hostname) ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)) | $(cd "$repo" && git rev-parse --short HEAD) | $ranks | $(python3 -c "print(f'{$wall/60:.1f}')") | ${fin#Finished at } |" >> "$results"
+echo "| $(date -u +%Y-%m-%d) | $(hostname) ($(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)) | $(cd "$repo" && git rev-parse --short HEAD) | $ranks | $(python3 -c "print(f'{$wall/60:.1f}')") | ${fin#Finished at } |" |
+  "$repo/benchmarks/append-table-rows.sh" "$results" "## DEM packing, Appendix B.1"
 echo "ranks=$ranks wall_time_s=$wall"

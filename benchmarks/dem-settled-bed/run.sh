@@ -3,7 +3,7 @@
 # one invocation (the settled bed of 67,338 alumina-like particles, 20,000 steps of
 # 1e-5 s, ../shared/bench/dem/README.md), on 1 and 2 MPI ranks. Checks that both codes end
 # with the same bed (kinetic energy < 1e-6 J, mean height within 0.1 mm), appends a row
-# to benchmarks/RESULTS.md and prints as its last line
+# to its table in benchmarks/RESULTS.md and prints as its last line
 #   ranks=1 ratio=<eunoe/liggghts throughput> ranks=2 ratio=<...>
 # Usage: run.sh [nsteps] [ranks...]   (defaults: 20000, 1 2). Needs LIGGGHTS
 # (EUNOE_WITH_LIGGGHTS=1 scripts/install-dependencies.sh) and a Release build in build/.
@@ -48,6 +48,6 @@ ratio = Eunoe / LIGGGHTS 3.8 (Debian package), same machine, same invocation.
 |---|---|---|---|---|---|---|---|---|---|---|
 HDR
 fi
-printf "%s" "$rows" >> "$results"
+printf "%s" "$rows" | "$repo/benchmarks/append-table-rows.sh" "$results" "## DEM settled bed"
 [[ $ok -eq 1 ]] || echo "WARNING: the two codes did not end with the same bed at rest"
 echo "${summary# }"

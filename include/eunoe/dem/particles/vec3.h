@@ -1,6 +1,7 @@
 #pragma once
 // A plain 3-vector for the DEM's hot loops: contiguous, trivially copyable, no deal.II
-// Tensor machinery inside the contact loop (DEVELOPERS.md, performance).
+// Tensor machinery inside the contact loop (doc/ARCHITECTURE.md, "The DEM": nothing
+// virtual, allocated or looked up per pair).
 
 #include <cmath>
 

@@ -48,7 +48,6 @@ public:
 
   const std::vector<WallGeometry> &geometry() const { return walls; }
   std::size_t size() const { return walls.size(); }
-  bool any_floating() const { return first_floating < walls.size(); }
   std::string describe() const;
 
 private:
