@@ -3,6 +3,7 @@
 #include <eunoe/dem/contact/hertz_mindlin_limit_overlap.h>
 #include <eunoe/dem/contact/linear_spring_dashpot.h>
 #include <eunoe/dem/contact/rolling_resistance.h>
+#include <eunoe/dem/contact/tangential_history.h>
 
 #include <stdexcept>
 
@@ -10,29 +11,6 @@ namespace eunoe::dem
 {
 namespace
 {
-/// Rotates the stored tangential overlap into the current tangent plane and advances it
-/// by v_t dt (MODELS.md). The rotation is the projection onto the tangent plane followed
-/// by a rescaling to the old length; the rescaling (a square root and a division) is
-/// skipped when the normal turned by less than 1e-5 rad in the step, where it would change
-/// the length by less than 5e-11 (a settled bed: nearly every contact, every step).
-inline void advance_history(Vec3 &h, const Vec3 &n, const Vec3 &vt, double dt)
-{
-  const double hn = dot(h, n);
-  const double h2 = norm2(h);
-  h.x -= hn * n.x;
-  h.y -= hn * n.y;
-  h.z -= hn * n.z;
-  if (hn * hn > 1e-10 * h2)
-  {
-    const double hp2 = h2 - hn * hn;
-    const double s = hp2 > 0.0 ? std::sqrt(h2 / hp2) : 0.0;
-    h = s * h;
-  }
-  h.x += vt.x * dt;
-  h.y += vt.y * dt;
-  h.z += vt.z * dt;
-}
-
 template <class PPLaw, class PWLaw, class Rolling>
 class ContactForceModelImpl final : public ContactForceModel
 {
