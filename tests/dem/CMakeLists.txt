@@ -1,10 +1,16 @@
 # DEM tests (issue 2). Each asserts a physical fact; see the comment at the top of each file.
 foreach(_t collision_liggghts hertz_elastic_collision sphere_static_overlap
            sphere_sliding_rolling floating_wall insertion restart appendix_b1_first_batch
-           gmsh_mesh particle_types)
+           gmsh_mesh particle_types tangential_sticking history_rotation oblique_impacts
+           tangential_laws)
   eunoe_add_test(NAME dem_${_t} SOURCES ${_t}.cc LIBRARIES core dem)
 endforeach()
 eunoe_add_test(NAME dem_mpi_packing SOURCES mpi_packing.cc LIBRARIES core dem RANKS 2)
+# 3 and 4 ranks, oversubscribed on small machines (issue 9 section 4).
+foreach(_n 3 4)
+  eunoe_add_test(NAME dem_mpi_packing_${_n} SOURCES mpi_packing.cc LIBRARIES core dem
+                 RANKS ${_n})
+endforeach()
 
 # Bad input to the program: clear message naming file and key, exit status 2, no output.
 add_test(NAME dem_bad_input

@@ -3,7 +3,8 @@
 // is conserved: m v0 R = (m + I/R^2) R v with I = 2/5 m R^2), within 1 %.
 // With constant rolling resistance a rolling sphere decelerates at
 // a = M_r / (R (m + I/R^2)) = mu_r R |f_n| / (7/5 m R) = 5/7 mu_r g (MODELS.md: constant
-// law, R* = R against a wall).
+// law, R* = R against a wall). With viscous rolling resistance the rolling speed decays
+// exponentially at the rate 5/7 mu_r g (within 1 %).
 
 #include "sphere_on_plane_tools.h"
 
@@ -32,6 +33,20 @@ int main(int argc, char **argv)
     const double t2 = s->time(), v2 = s->particles().v[0].x;
     check_close("deceleration with constant rolling resistance (m/s2)",
                 -(v2 - v1) / (t2 - t1), 5.0 / 7.0 * mur * g, 0.02);
+  }
+  {
+    // Viscous rolling resistance: M_r = mu_r R |f_n| |v_w|, |v_w| = |w x R n| = v when
+    // rolling, so (m + I/R^2) dv/dt = -M_r / R gives v(t) = v1 exp(-5/7 mu_r g (t - t1)).
+    const double mur = 0.2;
+    auto s = sphere_on_plane(z0, v0, v0 / r, 0.9, 0.1, mur, "viscous_resistance");
+    s->advance(10000); // 0.1 s
+    const double t1 = s->time(), v1 = s->particles().v[0].x;
+    s->advance(40000); // to 0.5 s
+    const double t2 = s->time(), v2 = s->particles().v[0].x;
+    check_close("viscous rolling resistance: v(0.5 s) / v(0.1 s)", v2 / v1,
+                std::exp(-5.0 / 7.0 * mur * g * (t2 - t1)), 0.01);
+    check("still rolling without slip (|v - w R| < 1e-3 v)",
+          std::abs(v2 - s->particles().omega[0].y * r) < 1e-3 * v2);
   }
   return report();
 }
