@@ -5,9 +5,10 @@
 // in contact, across the cuts) and continued by a new solver restarted from it. Asserted:
 // the same particle count, the bed height (twice the mean height of the particles above
 // the floor) within 0.5 % of the 1-rank run's, both beds at rest, and every rank holding
-// at least half its share of the particles. The packings are not identical (contact
-// forces are summed in a different order), but the bed is the same. Run with N ranks:
-// the 1-rank run is done on rank 0 with MPI_COMM_SELF.
+// at least a quarter of its share of the particles (inner slabs are kept at least one
+// contact reach, 3.9 mm, thick: on 4 ranks the 13 mm bed cannot be split evenly). The
+// packings are not identical (contact forces are summed in a different order), but the bed
+// is the same. Run with N ranks: the 1-rank run is done on rank 0 with MPI_COMM_SELF.
 
 #include "packing_tools.h"
 
@@ -71,8 +72,8 @@ int main(int argc, char **argv)
     check_close("bed height, N ranks vs 1 rank", h2, h1, 0.005);
     check("both beds settled (kinetic energy < 1e-5 J)",
           ke2 < 1e-5 && one.kinetic_energy() < 1e-5);
-    check("load balancing gave every rank at least half its share of the particles",
-          min_local >= n / (2 * n_ranks));
+    check("load balancing gave every rank at least a quarter of its share",
+          min_local >= n / (4 * n_ranks));
   }
   return report();
 }

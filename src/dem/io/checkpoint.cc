@@ -36,6 +36,35 @@ struct Reader
     return v;
   }
 };
+
+/// Rank 0: the header and the gathered particles, written atomically.
+void write_file(const std::string &file, const CheckpointHeader &h, std::uint64_t n_total,
+                const std::vector<double> &all)
+{
+  std::string s(magic, 8);
+  put(s, version);
+  put(s, static_cast<std::uint64_t>(h.step));
+  put(s, h.time);
+  put(s, h.next_id);
+  put(s, static_cast<std::uint64_t>(h.lost));
+  put(s, static_cast<std::uint64_t>(h.inserted.size()));
+  for (auto v : h.inserted)
+    put(s, static_cast<std::uint64_t>(v));
+  put(s, static_cast<std::uint64_t>(h.cuts.size()));
+  for (auto c : h.cuts)
+    put(s, c);
+  put(s, static_cast<std::uint64_t>(h.output_entries.size()));
+  for (const auto &[t, f] : h.output_entries)
+  {
+    put(s, t);
+    put(s, static_cast<std::uint64_t>(f.size()));
+    s += f;
+  }
+  put(s, static_cast<std::uint64_t>(n_total));
+  put(s, static_cast<std::uint64_t>(all.size()));
+  s.append(reinterpret_cast<const char *>(all.data()), all.size() * sizeof(double));
+  core::write_file_atomically(file, s);
+}
 } // namespace
 
 std::string checkpoint_file_name(const std::string &output_path, const std::string &prefix)
@@ -66,31 +95,11 @@ void write_checkpoint(MPI_Comm comm, const std::string &file, const CheckpointHe
   }
   MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
               MPI_DOUBLE, 0, comm);
-  if (rank != 0)
-    return;
-  std::string s(magic, 8);
-  put(s, version);
-  put(s, static_cast<std::uint64_t>(h.step));
-  put(s, h.time);
-  put(s, h.next_id);
-  put(s, static_cast<std::uint64_t>(h.lost));
-  put(s, static_cast<std::uint64_t>(h.inserted.size()));
-  for (auto v : h.inserted)
-    put(s, static_cast<std::uint64_t>(v));
-  put(s, static_cast<std::uint64_t>(h.cuts.size()));
-  for (auto c : h.cuts)
-    put(s, c);
-  put(s, static_cast<std::uint64_t>(h.output_entries.size()));
-  for (const auto &[t, f] : h.output_entries)
-  {
-    put(s, t);
-    put(s, static_cast<std::uint64_t>(f.size()));
-    s += f;
-  }
-  put(s, static_cast<std::uint64_t>(n_total));
-  put(s, static_cast<std::uint64_t>(all.size()));
-  s.append(reinterpret_cast<const char *>(all.data()), all.size() * sizeof(double));
-  core::write_file_atomically(file, s);
+  if (rank == 0)
+    write_file(file, h, n_total, all);
+  // Every rank returns once the file is there: a restart in the same program (the
+  // coupling, the tests) must not look for it before rank 0 has written it.
+  MPI_Barrier(comm);
 }
 
 CheckpointHeader
