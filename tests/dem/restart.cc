@@ -4,6 +4,7 @@
 // with a message naming it.
 
 #include "packing_tools.h"
+#include "state_tools.h"
 
 #include <eunoe/dem/io/checkpoint.h>
 
@@ -14,21 +15,6 @@
 using namespace eunoe::dem;
 using namespace eunoe::dem::testing;
 namespace fs = std::filesystem;
-
-namespace
-{
-struct State
-{
-  eunoe::dem::Vec3 x, v, w;
-};
-std::map<std::int64_t, State> snapshot(const eunoe::dem::ParticleStorage &p)
-{
-  std::map<std::int64_t, State> m;
-  for (unsigned int k = 0; k < p.n_owned; ++k)
-    m[p.id[k]] = {p.x[k], p.v[k], p.omega[k]};
-  return m;
-}
-} // namespace
 
 int main(int argc, char **argv)
 {
@@ -62,21 +48,12 @@ int main(int argc, char **argv)
   b.setup();
   check("restart starts at step 4000", b.step() == 4000);
   b.advance(4000);
-  const auto sa = snapshot(a.particles()), sb = snapshot(b.particles());
+  const auto sa = gather_state(a.particles(), MPI_COMM_SELF),
+             sb = gather_state(b.particles(), MPI_COMM_SELF);
   check("same particles (500) after restart", sa.size() == 500 && sb.size() == 500);
-  double max_diff = 0;
-  bool same_ids = true;
-  for (const auto &[id, s] : sa)
-  {
-    const auto it = sb.find(id);
-    if (it == sb.end())
-    {
-      same_ids = false;
-      continue;
-    }
-    max_diff = std::max({max_diff, norm(s.x - it->second.x), norm(s.v - it->second.v),
-                         norm(s.w - it->second.w)});
-  }
+  const StateComparison c = compare_states(sa, sb);
+  const bool same_ids = c.same_ids;
+  const double max_diff = c.max_difference;
   check("same particle ids", same_ids);
   std::cout << "largest difference of x, v or omega between the runs: " << max_diff << "\n";
   check("restarted run identical to the uninterrupted run (bit for bit)", max_diff == 0.0);

@@ -10,6 +10,7 @@
 
 #include "checkpoint_tools.h"
 #include "packing_tools.h"
+#include "state_tools.h"
 
 #include <filesystem>
 #include <map>
@@ -34,30 +35,6 @@ std::string case_text(const std::string &path, bool restart)
   return text;
 }
 
-struct State
-{
-  Vec3 x, v, w;
-};
-
-/// Every particle's state, gathered on rank 0, by id.
-std::map<std::int64_t, State> gather_state(const ParticleStorage &p, MPI_Comm comm)
-{
-  std::vector<double> local;
-  for (unsigned int k = 0; k < p.n_owned; ++k)
-  {
-    local.push_back(static_cast<double>(p.id[k]));
-    for (const Vec3 *a : {&p.x[k], &p.v[k], &p.omega[k]})
-      for (unsigned int d = 0; d < 3; ++d)
-        local.push_back((*a)[d]);
-  }
-  std::map<std::int64_t, State> m;
-  for (const auto &chunk : dealii::Utilities::MPI::gather(comm, local, 0))
-    for (std::size_t q = 0; q + 10 <= chunk.size(); q += 10)
-      m[static_cast<std::int64_t>(chunk[q])] = {{chunk[q + 1], chunk[q + 2], chunk[q + 3]},
-                                                {chunk[q + 4], chunk[q + 5], chunk[q + 6]},
-                                                {chunk[q + 7], chunk[q + 8], chunk[q + 9]}};
-  return m;
-}
 } // namespace
 
 int main(int argc, char **argv)
@@ -127,19 +104,9 @@ int main(int argc, char **argv)
   const auto sa = gather_state(a.particles(), comm), sb = gather_state(b.particles(), comm);
   if (rank == 0)
   {
-    double max_diff = 0;
-    bool same_ids = sa.size() == 300 && sb.size() == 300;
-    for (const auto &[id, s] : sa)
-    {
-      const auto it = sb.find(id);
-      if (it == sb.end())
-      {
-        same_ids = false;
-        continue;
-      }
-      max_diff = std::max({max_diff, norm(s.x - it->second.x), norm(s.v - it->second.v),
-                           norm(s.w - it->second.w)});
-    }
+    const StateComparison c = compare_states(sa, sb);
+    const bool same_ids = c.same_ids && sa.size() == 300;
+    const double max_diff = c.max_difference;
     check("the same 300 particles", same_ids);
     std::cout << "largest difference of x, v or omega at step 12000: " << max_diff << "\n";
     check("restarted run identical to the uninterrupted run (bit for bit)",
