@@ -27,7 +27,7 @@ python3 - "$work/eunoe.out" "$ranks" "$nsteps" <<'PY'
 import re, sys
 out = open(sys.argv[1]).read()
 loop = re.search(r"Time loop: ([0-9.eE+-]+) s for (\d+) steps", out)
-fin = re.search(r"Finished at t = \S+ s: (\d+) particles", out)
+fin = re.search(r"Finished at t = \S+ s after \d+ steps[^:]*: (\d+) particles", out)
 ke = re.search(r"Kinetic energy: ([0-9.eE+-]+) J translational", out)
 mean = re.search(r"mean position \(([-0-9.eE+]+),", out)
 if not (loop and fin and ke and mean):

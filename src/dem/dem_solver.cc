@@ -163,7 +163,7 @@ void DEMSolver::print_summary() const
      << steps_to_end(0.0).first << " steps of " << dt << " s";
   if (steps_to_end(0.0).second > 0)
     os << " and a last one shortened to " << steps_to_end(0.0).second
-       << " s: time end is not a multiple of the time step";
+       << " s, as time end is not a multiple of the time step";
   os << std::setprecision(6) << ")\n";
   os << "  contact model        " << contact_model->description() << "\n"
      << "  integrator           " << integrator->name() << "\n"
@@ -424,7 +424,7 @@ void DEMSolver::run()
        << step_number << " steps";
     if (last > 0)
       os << " (the last one shortened to " << last
-         << " s: time end is not a multiple of the time step)";
+         << " s, as time end is not a multiple of the time step)";
     os << ": " << n << " particles, " << lost << " removed (left the domain), "
        << n_rebuilds << " neighbour-list rebuilds\n"
        << "Time loop: " << std::setprecision(6) << loop << " s for " << step_number - first
