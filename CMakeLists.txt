@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.13.4)
 
 find_package(deal.II 9.4.0 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
 if(NOT CMAKE_BUILD_TYPE)
-  # Anything timed must be a Release build (DEVELOPERS.md).
+  # Anything timed must be a Release build (doc/ARCHITECTURE.md, benchmarks/README.md).
   set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
 endif()
 deal_ii_initialize_cached_variables()
@@ -77,8 +77,9 @@ foreach(_dir ${EUNOE_APP_DIRS})
   endif()
 endforeach()
 
-# Tests: each tests/<area>/CMakeLists.txt registers its own ctest cases.
-set(EUNOE_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared CACHE PATH "The shared/ folder beside the checkout")
+# Tests: each tests/<area>/CMakeLists.txt registers its own ctest cases. They read only
+# the repository (reference cases in examples/ and tests/*/reference/); only benchmarks/
+# read the peer-code inputs of a shared/ folder beside the checkout.
 include(${CMAKE_SOURCE_DIR}/cmake/EunoeTesting.cmake)
 file(GLOB EUNOE_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tests/*)
 foreach(_dir ${EUNOE_TEST_DIRS})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs Eunoe's build and test dependencies from Debian 12 packages (see DEVELOPERS.md:
+# Installs Eunoe's build and test dependencies from Debian 12 packages (doc/ARCHITECTURE.md:
 # the stack is decided; add nothing here without a reason in doc/).
 set -euo pipefail
 cd "$(dirname "$0")/.."

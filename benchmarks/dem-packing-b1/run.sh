@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Wall time of the thesis's full DEM packing: Appendix B.1 verbatim
-# (../shared/reference/prm/thesis-B1-dem-packing-alumina.prm: 72,400 alumina particles
+# (examples/thesis-appendix-b/b1-dem-packing-alumina.prm: 72,400 alumina particles
 # poured in two batches into the 10 cm column, 2.5 s of 5e-6 s steps, output and
 # checkpoints every 20,000 steps). Target: under 60 minutes on 2 ranks (Lethe: 57 minutes
 # on 16 cores, its documentation). Appends a row to benchmarks/RESULTS.md.
@@ -8,14 +8,13 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
-shared="${EUNOE_SHARED_DIR:-$repo/../shared}"
 ranks="${1:-2}"
 exe="${EUNOE_PARTICLES:-$repo/build/bin/eunoe-particles}"
 [[ -x "$exe" ]] || (cd "$repo" && bash scripts/build.sh eunoe-particles)
 if [[ $EUID -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 work="${BENCH_WORK:-$(mktemp -d /tmp/eunoe-b1.XXXXXX)}"
 mkdir -p "$work"
-cp "$shared/reference/prm/thesis-B1-dem-packing-alumina.prm" "$work/"
+cp "$repo/examples/thesis-appendix-b/b1-dem-packing-alumina.prm" "$work/thesis-B1-dem-packing-alumina.prm"
 start=$(date +%s.%N)
 (cd "$work" && mpirun -np "$ranks" "$exe" thesis-B1-dem-packing-alumina.prm > eunoe.out 2>&1)
 end=$(date +%s.%N)

@@ -14,6 +14,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 shared="${EUNOE_SHARED_DIR:-$repo/../shared}"
 exe="${EUNOE_PARTICLES:-$repo/build/bin/eunoe-particles}"
+# The settled bed is a peer-code input: it lives in the shared/ folder, not in the repository.
+[[ -f "$shared/bench/dem/settled-bed.csv" ]] ||
+  { echo "missing $shared/bench/dem/settled-bed.csv: this benchmark needs the shared/ folder beside the checkout (or set EUNOE_SHARED_DIR)" >&2; exit 1; }
 [[ -x "$exe" ]] || { echo "no eunoe-particles at $exe (build first)" >&2; exit 1; }
 if [[ $EUID -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 mkdir -p "$work"; work="$(cd "$work" && pwd)"

@@ -1,5 +1,6 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/dem/dem_parameters.h>
+#include <eunoe/dem/insertion/insertion.h>
 
 namespace eunoe::dem
 {
@@ -29,6 +30,31 @@ void DEMParameters::parse_parameters(dealii::ParameterHandler &prm, const std::s
   model.parse_parameters(prm, file);
   physical_properties.parse_parameters(prm, file);
   insertion.parse_parameters(prm, file);
+  count_fixed_particle_set(insertion, physical_properties, file);
   floating_walls.parse_parameters(prm, file);
+
+  // Keys Lethe's files set that mean nothing here: accepted, and named in the summary.
+  keys_without_effect.clear();
+  if (mesh.expand_particle_wall_contact_search)
+    keys_without_effect.push_back("mesh/expand particle-wall contact search (the walls "
+                                  "are analytic surfaces, searched in full)");
+  prm.enter_subsection("simulation control");
+  if (prm.get_integer("subdivision") != 1)
+    keys_without_effect.push_back("simulation control/subdivision (the output is one "
+                                  "point per particle)");
+  prm.leave_subsection();
+}
+
+std::string DEMParameters::summary_notes() const
+{
+  std::string out = "  particle-wall law    " +
+                    std::string(model.particle_wall_method == "linear"
+                                    ? "linear (spring-dashpot)"
+                                    : "nonlinear: Hertz-Mindlin that always limits the "
+                                      "overlap (hertz_mindlin_limit_overlap)") +
+                    "\n";
+  for (const auto &k : keys_without_effect)
+    out += "  no effect here       " + k + "\n";
+  return out;
 }
 } // namespace eunoe::dem

@@ -77,7 +77,7 @@ void DEMSolver::setup()
                                              prm.model.particle_wall_method,
                                              prm.model.rolling_resistance_method);
   integrator = create_integrator(prm.model.integration_method);
-  insertion = create_insertion(prm.insertion, prm.physical_properties, file);
+  insertion = create_insertion(prm.insertion, prm.physical_properties, walls, file);
   inserted.assign(prm.physical_properties.types.size(), 0);
 
   const double d_max = prm.physical_properties.max_diameter();
@@ -167,7 +167,7 @@ void DEMSolver::print_summary() const
      << " m (neighborhood threshold " << prm.model.contact_detection.neighborhood_threshold
      << ")\n"
      << "  " << insertion->describe() << "\n"
-     << "Walls:\n"
+     << prm.summary_notes() << "Walls:\n"
      << walls.describe() << properties.describe();
   std::cout << os.str() << std::flush;
 }

@@ -11,3 +11,7 @@ add_test(NAME dem_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad-input/run-bad-input.sh
                  $<TARGET_FILE:eunoe-particles> ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
 set_tests_properties(dem_bad_input PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+
+# list insertion with 'list type' and counts from the list (issue 9).
+eunoe_add_test(NAME dem_list_insertion SOURCES list_insertion.cc LIBRARIES core dem
+               TIMEOUT 60)

@@ -2,8 +2,8 @@
 // min(particles left, 'inserted number of particles at each time step') particles, the
 // total equals 'number', and no pair overlaps right after an insertion (lattice spacing
 // 1.3 d with offsets of at most +-0.15 d per axis leaves a gap of at least 0.3 d ... d).
-// Also the list and file methods: the particles, velocities and angular velocities given;
-// a particle outside the domain is removed and counted.
+// Also the list and file methods: the particles, velocities and angular velocities given
+// (a particle outside the domain is an input error: tests/dem/bad-input/).
 
 #include "packing_tools.h"
 
@@ -66,10 +66,9 @@ int main(int argc, char **argv)
     {
       std::ofstream f("insertion-file.csv");
       f << "x,y,z,diameter,vx,vy,vz\n0.01,0.01,0.05,0.002,0,0,-0.5\n"
-           "0.03,0.03,0.05,0.004,0,0,0\n"
-           "0.5,0.02,0.05,0.003,0,0,0\n"; // outside the 4 cm box: removed
+           "0.03,0.03,0.05,0.004,0,0,0\n";
     }
-    std::string text = packing_text(3, "./output-insertion-file/");
+    std::string text = packing_text(2, "./output-insertion-file/");
     text = text.substr(0, text.find("subsection insertion info")) +
            "subsection insertion info\n  set insertion method = file\n"
            "  set insertion file name = insertion-file.csv\nend\n";
@@ -83,10 +82,8 @@ int main(int argc, char **argv)
       dsum += 2 * p.radius[k];
       vz += p.v[k].z;
     }
-    check("file method: the 2 particles inside the domain are kept",
-          s.n_global_particles() == 2);
-    check("file method: the particle outside the domain is removed and counted",
-          s.lost_particles() == 1);
+    check("file method: the file's 2 particles", s.n_global_particles() == 2);
+    check("file method: none lost", s.lost_particles() == 0);
     check_close("file method: sum of diameters", dsum, 0.006, 1e-12);
     check_close("file method: vz", vz, -0.5, 1e-12);
   }

@@ -1,5 +1,7 @@
-// The fluid's sections of the thesis's Appendix B.2 file (Lethe names) parse as they are
-// printed, and the values read are the printed ones: the DEM and coupling sections
+// The fluid's sections of the thesis's Appendix B.2 file (the project's copy in
+// examples/thesis-appendix-b/, Lethe-2023 names) parse as they are printed, and the
+// values read are the printed ones, with the corrected viscosity (8.379e-7 m2/s, the
+// thesis's Table 6.4; its Appendix B.2 prints ten times that): the DEM and coupling sections
 // (void fraction with pcm keys, cfd-dem, model parameters, lagrangian physical
 // properties, floating walls) are removed first, as eunoe-fluid does not own them.
 #include <eunoe/core/parameter_file.h>
@@ -19,9 +21,14 @@ using namespace eunoe::fluid;
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const char *shared = std::getenv("EUNOE_SHARED_DIR");
-  const std::string file = std::string(shared ? shared : "../shared") +
-                           "/reference/prm/thesis-B2-cfd-dem-lsfb-alumina.prm";
+  const char *source = std::getenv("EUNOE_SOURCE_DIR");
+  if (!source)
+  {
+    std::cout << "FAIL: EUNOE_SOURCE_DIR is not set (run through ctest)" << std::endl;
+    return 1;
+  }
+  const std::string file =
+      std::string(source) + "/examples/thesis-appendix-b/b2-cfd-dem-lsfb-alumina.prm";
   std::ifstream in(file);
   if (!in)
   {
@@ -77,6 +84,7 @@ int main(int argc, char **argv)
   const bool ok = p.dimension == 3 && p.simulation_control.method == "bdf1" &&
                   p.simulation_control.time_step == 0.001 && p.fem.velocity_order == 1 &&
                   std::abs(p.physical_properties.density - 996.7775) < 1e-12 &&
+                  p.physical_properties.kinematic_viscosity == 8.379e-7 &&
                   p.mesh.grid_type == "subdivided_cylinder" &&
                   p.mesh.grid_arguments == "33:0.05:0.55" &&
                   p.mesh.initial_refinement == 2 && bc.size() == 2 && bc[0].id == 0 &&
@@ -89,7 +97,8 @@ int main(int argc, char **argv)
   std::cout << "Appendix B.2 fluid sections: inlet u = " << bc[1].u.expression
             << " m/s on id " << bc[1].id << ", slip on id " << bc[0].id
             << ", dt = " << p.simulation_control.time_step
-            << " s, rho = " << p.physical_properties.density << ": "
+            << " s, rho = " << p.physical_properties.density
+            << " kg/m3, nu = " << p.physical_properties.kinematic_viscosity << " m2/s: "
             << (ok ? "PASS" : "FAIL") << std::endl;
   return ok ? 0 : 1;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Bad input is reported as an InputError: the message names the file, the key and what is
 // allowed. Applications catch it in run_application(), print it and exit with status 2,
-// before any output has been written (DEVELOPERS.md, quality bar).
+// before any output has been written (doc/ARCHITECTURE.md, "Parameters").
 
 #include <stdexcept>
 #include <string>

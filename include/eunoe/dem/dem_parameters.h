@@ -8,6 +8,9 @@
 #include <eunoe/dem/parameters/lagrangian_physical_properties.h>
 #include <eunoe/dem/parameters/model_parameters.h>
 
+#include <string>
+#include <vector>
+
 namespace eunoe::dem
 {
 struct DEMParameters
@@ -21,8 +24,12 @@ struct DEMParameters
   LagrangianPhysicalProperties physical_properties;
   InsertionParameters insertion;
   FloatingWallParameters floating_walls;
+  /// Keys set in the file that Eunoe accepts for Lethe's sake but that change nothing.
+  std::vector<std::string> keys_without_effect;
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+  /// Lines of the start-up summary: what the particle-wall law does, keys without effect.
+  std::string summary_notes() const;
 };
 } // namespace eunoe::dem

@@ -2,8 +2,10 @@
 #include <eunoe/dem/insertion/insertion.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <random>
 #include <sstream>
@@ -72,7 +74,7 @@ public:
         for (unsigned int d = 0; d < 3; ++d)
         {
           const double off =
-              ins.method == "non_uniform" ? u(rng) * ins.random_number_range * dmax : 0.0;
+              ins.method == "volume" ? u(rng) * ins.random_number_range * dmax : 0.0;
           np.x[d] = ins.box_min[d] + (ijk[d] + 0.5) * spacing + off;
         }
         out.push_back(np);
@@ -201,7 +203,7 @@ std::vector<NewParticle> read_particle_csv(const std::string &file, double defau
     p.omega = {get(row, "wx", 0), get(row, "wy", 0), get(row, "wz", 0)};
     p.diameter = get(row, "diameter", default_diameter);
     p.type = static_cast<int>(get(row, "type", 0));
-    if (!(p.diameter > 0))
+    if (col.count("diameter") && !(p.diameter > 0))
       core::throw_input_error(prm_file, "insertion info/insertion file name",
                               file + ", line " + std::to_string(line_no) +
                                   ": diameter must be positive",
@@ -211,24 +213,84 @@ std::vector<NewParticle> read_particle_csv(const std::string &file, double defau
   return out;
 }
 
-std::unique_ptr<Insertion> create_insertion(const InsertionParameters &ins,
+namespace
+{
+std::string position(const Vec3 &x)
+{
+  std::ostringstream os;
+  os << std::setprecision(9) << "(" << x.x << ", " << x.y << ", " << x.z << ")";
+  return os.str();
+}
+
+/// The diameter of a particle of type @p t where the list or file gives none.
+double type_diameter(const LagrangianPhysicalProperties &props, int t)
+{
+  const auto &pt = props.types.at(t);
+  return pt.size_distribution == "normal" ? pt.average_diameter : pt.diameter;
+}
+
+/// A listed or file-inserted particle outside the mesh, or two that overlap, would be
+/// removed or blown apart at the first step: input errors naming the particle.
+void check_initial_positions(const std::vector<NewParticle> &ps, const WallSet &walls,
+                             const std::string &key, const std::string &prm_file)
+{
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    if (walls.is_outside(ps[k].x))
+      core::throw_input_error(prm_file, key,
+                              "particle " + std::to_string(k) + " (counting from 0) at " +
+                                  position(ps[k].x) + " is outside the mesh",
+                              "positions inside the mesh");
+  // Pairs by cell binning: cells of the largest diameter, each particle against the
+  // particles of its own and the 26 neighbouring cells.
+  double dmax = 0;
+  for (const auto &p : ps)
+    dmax = std::max(dmax, p.diameter);
+  using Cell = std::array<long, 3>;
+  std::map<Cell, std::vector<std::size_t>> cells;
+  auto cell_of = [&](const Vec3 &x)
+  {
+    return Cell{{static_cast<long>(std::floor(x.x / dmax)),
+                 static_cast<long>(std::floor(x.y / dmax)),
+                 static_cast<long>(std::floor(x.z / dmax))}};
+  };
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    cells[cell_of(ps[k].x)].push_back(k);
+  for (std::size_t k = 0; k < ps.size(); ++k)
+  {
+    const Cell c = cell_of(ps[k].x);
+    for (long i = -1; i <= 1; ++i)
+      for (long j = -1; j <= 1; ++j)
+        for (long l = -1; l <= 1; ++l)
+        {
+          const auto it = cells.find(Cell{{c[0] + i, c[1] + j, c[2] + l}});
+          if (it == cells.end())
+            continue;
+          for (const std::size_t m : it->second)
+          {
+            if (m <= k)
+              continue;
+            const double gap =
+                norm(ps[k].x - ps[m].x) - 0.5 * (ps[k].diameter + ps[m].diameter);
+            if (gap < 0)
+              core::throw_input_error(prm_file, key,
+                                      "particles " + std::to_string(k) + " at " +
+                                          position(ps[k].x) + " and " + std::to_string(m) +
+                                          " at " + position(ps[m].x) +
+                                          " (counting from 0) overlap by " +
+                                          std::to_string(-gap) + " m at t = 0",
+                                      "particles that do not overlap");
+          }
+        }
+  }
+}
+} // namespace
+
+std::vector<NewParticle> fixed_particle_set(const InsertionParameters &ins,
                                             const LagrangianPhysicalProperties &props,
                                             const std::string &prm_file)
 {
-  if (ins.method == "non_uniform" || ins.method == "uniform")
-  {
-    auto v = std::make_unique<VolumeInsertion>(ins, props);
-    if (v->capacity() == 0)
-      core::throw_input_error(
-          prm_file, "insertion info/insertion box",
-          "the box holds no particle at the insertion distance threshold",
-          "a box larger than threshold * d_max along each axis");
-    return v;
-  }
-  const double d0 = props.types.at(0).size_distribution == "normal"
-                        ? props.types[0].average_diameter
-                        : props.types[0].diameter;
   std::vector<NewParticle> ps;
+  const auto n_types = static_cast<int>(props.types.size());
   if (ins.method == "list")
   {
     for (std::size_t k = 0; k < ins.list_x.size(); ++k)
@@ -238,21 +300,83 @@ std::unique_ptr<Insertion> create_insertion(const InsertionParameters &ins,
       auto at = [&](const std::vector<double> &l) { return l.empty() ? 0.0 : l[k]; };
       p.v = {at(ins.list_vx), at(ins.list_vy), at(ins.list_vz)};
       p.omega = {at(ins.list_wx), at(ins.list_wy), at(ins.list_wz)};
-      p.diameter = ins.list_d.empty() ? d0 : ins.list_d[k];
+      p.type = ins.list_type.empty() ? 0 : static_cast<int>(ins.list_type[k]);
+      if (p.type >= n_types)
+        core::throw_input_error(prm_file, "insertion info/list type",
+                                "particle " + std::to_string(k) + " has type " +
+                                    std::to_string(p.type) + ", which is not declared",
+                                "0 .. number of particle types - 1");
+      p.diameter = ins.list_d.empty() ? type_diameter(props, p.type) : ins.list_d[k];
       if (!(p.diameter > 0))
         core::throw_input_error(prm_file, "insertion info/list diameters",
                                 "diameters must be positive", "> 0");
       ps.push_back(p);
     }
-    return std::make_unique<FixedSetInsertion>(ps, "list");
+    return ps;
   }
-  ps = read_particle_csv(ins.file_name, d0, prm_file);
-  for (const auto &p : ps)
-    if (p.type < 0 || p.type >= static_cast<int>(props.types.size()))
+  if (ins.method != "file")
+    return ps;
+  ps = read_particle_csv(ins.file_name, -1.0, prm_file);
+  for (auto &p : ps)
+  {
+    if (p.type < 0 || p.type >= n_types)
       core::throw_input_error(prm_file, "insertion info/insertion file name",
                               "particle type " + std::to_string(p.type) + " in '" +
                                   ins.file_name + "' is not declared",
                               "0 .. number of particle types - 1");
-  return std::make_unique<FixedSetInsertion>(ps, "file " + ins.file_name);
+    if (p.diameter < 0) // no diameter column: the type's diameter
+      p.diameter = type_diameter(props, p.type);
+  }
+  return ps;
+}
+
+void count_fixed_particle_set(const InsertionParameters &ins,
+                              LagrangianPhysicalProperties &props,
+                              const std::string &prm_file)
+{
+  if (ins.method != "list" && ins.method != "file")
+    return;
+  std::vector<unsigned long> count(props.types.size(), 0);
+  for (const auto &p : fixed_particle_set(ins, props, prm_file))
+    ++count[p.type];
+  const std::string source = ins.method == "list" ? "the list" : "'" + ins.file_name + "'";
+  for (std::size_t t = 0; t < count.size(); ++t)
+  {
+    auto &n = props.types[t].number;
+    if (n != 0 && n != count[t])
+      core::throw_input_error(prm_file,
+                              "lagrangian physical properties/particle type " +
+                                  std::to_string(t) + "/number of particles",
+                              std::to_string(n) + " contradicts " + source +
+                                  ", which holds " + std::to_string(count[t]) +
+                                  " particles of type " + std::to_string(t),
+                              "0 or " + std::to_string(count[t]));
+    n = count[t];
+  }
+}
+
+std::unique_ptr<Insertion> create_insertion(const InsertionParameters &ins,
+                                            const LagrangianPhysicalProperties &props,
+                                            const WallSet &walls,
+                                            const std::string &prm_file)
+{
+  if (ins.method == "volume" || ins.method == "uniform")
+  {
+    auto v = std::make_unique<VolumeInsertion>(ins, props);
+    if (v->capacity() == 0)
+      core::throw_input_error(
+          prm_file, "insertion info/insertion box points coordinates",
+          "the box holds no particle at the insertion distance threshold",
+          "a box larger than threshold * d_max along each axis");
+    return v;
+  }
+  const auto ps = fixed_particle_set(ins, props, prm_file);
+  const bool list = ins.method == "list";
+  check_initial_positions(ps, walls,
+                          list ? "insertion info/list x, list y, list z"
+                               : "insertion info/insertion file name ('" + ins.file_name +
+                                     "')",
+                          prm_file);
+  return std::make_unique<FixedSetInsertion>(ps, list ? "list" : "file " + ins.file_name);
 }
 } // namespace eunoe::dem

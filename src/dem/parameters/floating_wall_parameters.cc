@@ -1,6 +1,8 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/dem/parameters/floating_wall_parameters.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <cmath>
 
 namespace eunoe::dem
@@ -14,15 +16,12 @@ void FloatingWallParameters::declare_parameters(dealii::ParameterHandler &prm)
   for (unsigned int w = 0; w < max_walls; ++w)
   {
     prm.enter_subsection("wall " + std::to_string(w));
-    prm.enter_subsection("point on wall");
-    for (const char *c : {"x", "y", "z"})
-      prm.declare_entry(c, "0", Patterns::Double(), "a point of the plane (m)");
-    prm.leave_subsection();
-    prm.enter_subsection("normal vector");
-    prm.declare_entry("nx", "0", Patterns::Double(), "normal, x");
-    prm.declare_entry("ny", "0", Patterns::Double(), "normal, y");
-    prm.declare_entry("nz", "1", Patterns::Double(), "normal, z");
-    prm.leave_subsection();
+    prm.declare_entry("point on wall", "0, 0, 0", Patterns::List(Patterns::Double(), 3, 3),
+                      "a point of the plane x, y, z (m); Lethe 2023: subsection point "
+                      "on wall with x, y, z");
+    prm.declare_entry("normal vector", "0, 0, 1", Patterns::List(Patterns::Double(), 3, 3),
+                      "normal of the plane nx, ny, nz; Lethe "
+                      "2023: subsection normal vector with nx, ny, nz");
     prm.declare_entry("start time", "0", Patterns::Double(0), "active from (s)");
     prm.declare_entry("end time", "1e30", Patterns::Double(0), "active until (s)");
     prm.leave_subsection();
@@ -40,12 +39,14 @@ void FloatingWallParameters::parse_parameters(dealii::ParameterHandler &prm,
   {
     auto &fw = walls[w];
     prm.enter_subsection("wall " + std::to_string(w));
-    prm.enter_subsection("point on wall");
-    fw.point = {{prm.get_double("x"), prm.get_double("y"), prm.get_double("z")}};
-    prm.leave_subsection();
-    prm.enter_subsection("normal vector");
-    fw.normal = {{prm.get_double("nx"), prm.get_double("ny"), prm.get_double("nz")}};
-    prm.leave_subsection();
+    const auto vec = [&](const std::string &key)
+    {
+      const auto v = dealii::Utilities::string_to_double(
+          dealii::Utilities::split_string_list(prm.get(key), ','));
+      return std::array<double, 3>{{v[0], v[1], v[2]}};
+    };
+    fw.point = vec("point on wall");
+    fw.normal = vec("normal vector");
     fw.start_time = prm.get_double("start time");
     fw.end_time = prm.get_double("end time");
     prm.leave_subsection();

@@ -1,6 +1,8 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/dem/parameters/lagrangian_physical_properties.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <algorithm>
 
 namespace eunoe::dem
@@ -24,9 +26,8 @@ void LagrangianPhysicalProperties::declare_parameters(dealii::ParameterHandler &
 {
   using namespace dealii;
   prm.enter_subsection("lagrangian physical properties");
-  prm.declare_entry("gx", "0", Patterns::Double(), "gravity, x component (m/s2)");
-  prm.declare_entry("gy", "0", Patterns::Double(), "gravity, y component (m/s2)");
-  prm.declare_entry("gz", "-9.81", Patterns::Double(), "gravity, z component (m/s2)");
+  prm.declare_entry("g", "0, 0, -9.81", Patterns::List(Patterns::Double(), 3, 3),
+                    "gravity gx, gy, gz (m/s2); Lethe 2023: the keys gx, gy, gz");
   prm.declare_entry("number of particle types", "1", Patterns::Integer(1, max_types),
                     "number of 'particle type N' subsections used");
   for (unsigned int t = 0; t < max_types; ++t)
@@ -41,7 +42,9 @@ void LagrangianPhysicalProperties::declare_parameters(dealii::ParameterHandler &
                       "mean diameter of the normal distribution (m)");
     prm.declare_entry("standard deviation", "0", Patterns::Double(0, big),
                       "standard deviation of the normal distribution (m)");
-    prm.declare_entry("number", "0", Patterns::Integer(0), "particles to insert");
+    prm.declare_entry("number of particles", "0", Patterns::Integer(0),
+                      "particles to insert (Lethe 2023: number); list and file "
+                      "insertion: 0 or the count the list or file holds");
     prm.declare_entry("density particles", "1000", Patterns::Double(0, big),
                       "particle density (kg/m3), > 0");
     prm.declare_entry("young modulus particles", "1e7", Patterns::Double(0, big),
@@ -82,7 +85,9 @@ void LagrangianPhysicalProperties::parse_parameters(dealii::ParameterHandler &pr
 {
   const std::string sec = "lagrangian physical properties/";
   prm.enter_subsection("lagrangian physical properties");
-  gravity = {{prm.get_double("gx"), prm.get_double("gy"), prm.get_double("gz")}};
+  const auto g = dealii::Utilities::string_to_double(
+      dealii::Utilities::split_string_list(prm.get("g"), ','));
+  gravity = {{g[0], g[1], g[2]}};
   const unsigned int n = prm.get_integer("number of particle types");
   types.assign(n, ParticleType());
   for (unsigned int t = 0; t < n; ++t)
@@ -94,7 +99,7 @@ void LagrangianPhysicalProperties::parse_parameters(dealii::ParameterHandler &pr
     p.diameter = prm.get_double("diameter");
     p.average_diameter = prm.get_double("average diameter");
     p.standard_deviation = prm.get_double("standard deviation");
-    p.number = prm.get_integer("number");
+    p.number = prm.get_integer("number of particles");
     p.density = prm.get_double("density particles");
     p.material.young_modulus = prm.get_double("young modulus particles");
     p.material.poisson_ratio = prm.get_double("poisson ratio particles");

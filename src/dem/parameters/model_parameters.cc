@@ -35,8 +35,11 @@ void ModelParameters::declare_parameters(dealii::ParameterHandler &prm)
       "particle-particle contact law (MODELS.md, thesis 2.1.1.2)");
   prm.declare_entry(
       "particle wall contact force method", "nonlinear",
-      Patterns::Selection("nonlinear|linear"),
-      "particle-wall law: nonlinear (Hertz-Mindlin, limit overlap) or linear");
+      Patterns::Selection("nonlinear|linear|hertz_mindlin_limit_overlap|"
+                          "hertz_mindlin_limit_force"),
+      "particle-wall law: nonlinear (Hertz-Mindlin, always limits the overlap; also "
+      "named hertz_mindlin_limit_overlap) or linear (spring-dashpot); "
+      "hertz_mindlin_limit_force is refused: the wall law has no force-limited form");
   prm.declare_entry("integration method", "velocity_verlet",
                     Patterns::Selection("velocity_verlet|explicit_euler"),
                     "thesis Eq. 2.66 (velocity Verlet) or 2.65 (explicit Euler)");
@@ -47,7 +50,8 @@ void ModelParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.leave_subsection();
 }
 
-void ModelParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &)
+void ModelParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                       const std::string &file)
 {
   prm.enter_subsection("model parameters");
   prm.enter_subsection("contact detection");
@@ -64,6 +68,15 @@ void ModelParameters::parse_parameters(dealii::ParameterHandler &prm, const std:
   prm.leave_subsection();
   particle_particle_method = prm.get("particle particle contact force method");
   particle_wall_method = prm.get("particle wall contact force method");
+  // The particle-particle names, where they mean a wall law Eunoe has.
+  if (particle_wall_method == "hertz_mindlin_limit_overlap")
+    particle_wall_method = "nonlinear";
+  if (particle_wall_method == "hertz_mindlin_limit_force")
+    core::throw_input_error(file, "model parameters/particle wall contact force method",
+                            "the particle-wall law always limits the overlap; a "
+                            "force-limited wall law (hertz_mindlin_limit_force) is not "
+                            "implemented",
+                            "nonlinear (= hertz_mindlin_limit_overlap), linear");
   integration_method = prm.get("integration method");
   std::string r = prm.get("rolling resistance torque method");
   if (r == "constant_resistance")

@@ -7,6 +7,9 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
 {
   using namespace dealii;
   prm.enter_subsection("linear solver");
+  // Lethe's current form: one subsection per physics (Lethe 2023: the keys directly
+  // in 'linear solver', doc/parameter-aliases.md).
+  prm.enter_subsection("fluid dynamics");
   prm.declare_entry("method", "gmres", Patterns::Selection("gmres|direct"),
                     "gmres (Trilinos) or direct (Amesos KLU, small problems)");
   prm.declare_entry("preconditioner", "schur", Patterns::Selection("ilu|amg|schur"),
@@ -36,12 +39,14 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("verbosity", "quiet", Patterns::Selection("quiet|verbose"),
                     "verbose prints the GMRES iterations of each solve");
   prm.leave_subsection();
+  prm.leave_subsection();
 }
 
 void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
                                               const std::string &)
 {
   prm.enter_subsection("linear solver");
+  prm.enter_subsection("fluid dynamics");
   method = prm.get("method");
   preconditioner = prm.get("preconditioner");
   max_iterations = prm.get_integer("max iters");
@@ -57,6 +62,7 @@ void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
   amg_smoother_sweeps = prm.get_integer("amg smoother sweeps");
   amg_smoother_overlap = prm.get_integer("amg smoother overlap");
   verbose = prm.get("verbosity") == "verbose";
+  prm.leave_subsection();
   prm.leave_subsection();
 }
 } // namespace eunoe::fluid

@@ -31,11 +31,36 @@ if "$exe" valid.prm > valid.stdout 2>&1 && [ -f out-valid/out_particles.pvd ]; t
 else
   echo "FAIL the valid base case"; cat valid.stdout; fail=1
 fi
-expect_error unknown_key 's|set young modulus particles           = 1e7|set young modulus particle = 1e7|' "No entry with name <young modulus particle> was declared"
+expect_error unknown_key 's|set young modulus particles           = 1e7|set young modulus particle = 1e7|' "line 16: unknown key 'young modulus particle' in subsection 'lagrangian physical properties/particle type 0'; did you mean 'young modulus particles'"
+expect_error unknown_key_number 's|    set number                            = 10|    set number of particle = 10|' "unknown key 'number of particle'.*did you mean 'number of particles'"
+# Both forms of one parameter (Lethe 2023 and today's), a Lethe key Eunoe refuses.
+expect_error both_forms 's|  set gz                       = -9.81|  set gz = -9.81\n  set g = 0, 0, -9.81|' "'lagrangian physical properties/gz' \(line 10, Lethe 2023 form\) and 'lagrangian physical properties/g' \(line 11, current form\) set the same parameter"
+expect_error refused_lethe_key 's|  set insertion frequency|  set insertion direction sequence = 2, 1, 0\n  set insertion frequency|' "insertion direction sequence.*Eunoe does not implement: Eunoe fills the insertion lattice along x, then y, then z"
+expect_error wall_law_force 's|^subsection mesh|subsection model parameters\n  set particle wall contact force method = hertz_mindlin_limit_force\nend\nsubsection mesh|' "particle wall contact force method.*always limits the overlap"
+# list insertion: a number that contradicts the list, a particle outside the mesh, two
+# that overlap at t = 0, an undeclared type.
+list='  set insertion method = list\n  set list x = 0.01, 0.02\n  set list y = 0.02, 0.02\n  set list z = 0.02, 0.02'
+expect_error list_number 's|  set insertion method                               = non_uniform|'"$list"'|' "particle type 0/number of particles.*10 contradicts the list, which holds 2 particles of type 0"
+expect_error list_outside 's|    set number                            = 10|    set number = 2|;s|  set insertion method                               = non_uniform|  set insertion method = list\n  set list x = 0.01, 0.05\n  set list y = 0.02, 0.02\n  set list z = 0.02, 0.02|' "insertion info/list x, list y, list z.*particle 1 \(counting from 0\) at \(0.05, 0.02, 0.02\) is outside the mesh"
+expect_error list_overlap 's|    set number                            = 10|    set number = 2|;s|  set insertion method                               = non_uniform|  set insertion method = list\n  set list x = 0.01, 0.012\n  set list y = 0.02, 0.02\n  set list z = 0.02, 0.02|' "particles 0 at \(0.01, 0.02, 0.02\) and 1 at \(0.012, 0.02, 0.02\) \(counting from 0\) overlap by 0.001"
+expect_error list_type 's|    set number                            = 10|    set number = 0|;s|  set insertion method                               = non_uniform|'"$list"'\n  set list type = 0, 3|' "list type.*particle 1 has type 3, which is not declared"
+printf 'x,y,z\n0.01,0.02,0.02\n0.02,0.02,0.09\n' > outside.csv
+expect_error file_outside 's|    set number                            = 10|    set number = 0|;s|  set insertion method                               = non_uniform|  set insertion method = file\n  set insertion file name = outside.csv|' "insertion file name \('outside.csv'\).*particle 1 \(counting from 0\) at \(0.02, 0.02, 0.09\) is outside the mesh"
 expect_error restitution_above_one 's|restitution coefficient particles = 0.9|restitution coefficient particles = 1.2|' "restitution coefficient particles.*0\.*1"
 expect_error negative_diameter 's|set diameter                          = 0.003|set diameter = -0.003|' "diameter.*(0|positive)"
 expect_error missing_mesh_file 's|  set grid type      = hyper_rectangle|  set type = gmsh\n  set file name = no-such-mesh.msh|' "mesh/file name.*no-such-mesh.msh"
 expect_error bad_time_step 's|set time step        = 1e-5|set time step = 1e-3|' "time step.*Rayleigh"
+# A valid list: 'number' left out, so the summary counts the list; two types; keys that
+# Lethe's files set and that mean nothing here are accepted and named in the summary.
+make_case list_ok 's|    set number                            = 10|    set number = 0|;s|^end$|end|;s|  set grid type      = hyper_rectangle|  set expand particle-wall contact search = true\n  set grid type = hyper_rectangle|;s|  set insertion method                               = non_uniform|'"$list"'|'
+if "$exe" list_ok.prm > list_ok.stdout 2>&1 && grep -q "particles to insert  2 in 1 type" list_ok.stdout &&
+   grep -q "Insertion: list, 2 particles" list_ok.stdout &&
+   grep -q "no effect here       mesh/expand particle-wall contact search" list_ok.stdout &&
+   grep -q "particle-wall law    nonlinear: Hertz-Mindlin that always limits the overlap" list_ok.stdout; then
+  echo "ok   list without 'number': the summary counts the 2 listed particles, names the keys without effect and the wall law"
+else
+  echo "FAIL the list summary"; cat list_ok.stdout; fail=1
+fi
 "$exe" no-such-file.prm > missing.stdout 2> missing.stderr
 rc=$?
 if [ $rc -eq 2 ] && grep -q "no-such-file.prm" missing.stderr; then

@@ -11,9 +11,9 @@ namespace eunoe::dem
 {
 struct InsertionParameters
 {
-  /// non_uniform (= volume): a lattice in the box with random offsets; uniform: the
-  /// lattice alone; list: the positions given in the list keys; file: a CSV file.
-  std::string method = "non_uniform";
+  /// volume (Lethe 2023: non_uniform): a lattice in the box with random offsets;
+  /// uniform: the lattice alone; list: the positions given in the list keys; file: a CSV.
+  std::string method = "volume";
   unsigned long inserted_per_step = 1000;
   unsigned int frequency = 10000; ///< steps between insertions
   std::array<double, 3> box_min{{0, 0, 0}}, box_max{{1, 1, 1}};
@@ -23,6 +23,7 @@ struct InsertionParameters
   // list method
   std::vector<double> list_x, list_y, list_z, list_vx, list_vy, list_vz, list_wx, list_wy,
       list_wz, list_d;
+  std::vector<unsigned int> list_type; ///< empty: every listed particle is type 0
   // file method: columns x,y,z[,diameter][,vx,vy,vz][,wx,wy,wz][,type] with a header
   std::string file_name;
 

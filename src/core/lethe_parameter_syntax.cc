@@ -1,0 +1,153 @@
+// Lethe's parameter renames between the thesis's version (2023, Appendix B) and today's
+// Lethe documentation, and the Lethe keys that mean nothing in Eunoe. The handler
+// declares today's names; this table maps the 2023 forms onto them. Every row is listed,
+// with its meaning, in doc/parameter-aliases.md.
+
+#include <eunoe/core/parameter_file.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace eunoe::core
+{
+namespace
+{
+double to_number(const std::string &v, const std::string &allowed)
+{
+  std::size_t used = 0;
+  double x = 0;
+  try
+  {
+    x = std::stod(v, &used);
+  }
+  catch (const std::exception &)
+  {
+    used = 0;
+  }
+  if (used == 0 || v.find_first_not_of(" \t", used) != std::string::npos)
+    throw std::invalid_argument("not a number (allowed: " + allowed + ")");
+  return x;
+}
+
+/// A vector component: checked here so that the message names the 2023 key.
+std::string component(const std::string &v)
+{
+  to_number(v, "a floating point number");
+  return v;
+}
+
+/// Lethe 2023's 'l2 smoothing factor' is the square of today's 'l2 smoothing length'
+/// (m2 -> m; Lethe changelog 2025-01-20, PR 1408).
+std::string square_root(const std::string &v)
+{
+  const double f = to_number(v, "a number >= 0, in m2");
+  if (f < 0)
+    throw std::invalid_argument("negative (allowed: a number >= 0, in m2)");
+  std::ostringstream os;
+  os << std::setprecision(17) << std::sqrt(f);
+  return os.str();
+}
+
+ParameterAlias rename(const std::string &old_path, const std::string &new_path)
+{
+  return {{old_path}, new_path, {}, {}};
+}
+
+ParameterAlias vector3(const std::string &section, const std::string &new_key,
+                       const std::vector<std::string> &old_keys)
+{
+  ParameterAlias a;
+  for (const auto &k : old_keys)
+    a.old_paths.push_back(section + "/" + k);
+  a.new_path = section + "/" + new_key;
+  a.separators.assign(old_keys.size() - 1, ", ");
+  a.convert = component;
+  return a;
+}
+
+ParameterSyntax make_lethe_syntax()
+{
+  ParameterSyntax s;
+  const std::string lpp = "lagrangian physical properties";
+  const std::string ins = "insertion info";
+  const std::string wall = "floating walls/wall *";
+  s.aliases.push_back(vector3(lpp, "g", {"gx", "gy", "gz"}));
+  s.aliases.push_back(rename(lpp + "/particle type */number",
+                             lpp + "/particle type */number of particles"));
+  ParameterAlias box = vector3(ins, "insertion box points coordinates",
+                               {"insertion box minimum x", "insertion box minimum y",
+                                "insertion box minimum z", "insertion box maximum x",
+                                "insertion box maximum y", "insertion box maximum z"});
+  box.separators[2] = " : ";
+  s.aliases.push_back(box);
+  s.aliases.push_back(
+      rename(ins + "/insertion random number range", ins + "/insertion maximum offset"));
+  s.aliases.push_back(
+      rename(ins + "/insertion random number seed", ins + "/insertion prn seed"));
+  s.aliases.push_back(vector3(wall, "point on wall",
+                              {"point on wall/x", "point on wall/y", "point on wall/z"}));
+  s.aliases.push_back(vector3(
+      wall, "normal vector", {"normal vector/nx", "normal vector/ny", "normal vector/nz"}));
+  // Lethe moved the fluid's solver controls into one subsection per physics.
+  for (const std::string solver : {"non-linear solver", "linear solver"})
+    s.aliases.push_back(rename(solver + "/*", solver + "/fluid dynamics/*"));
+  s.aliases.push_back({{"void fraction/l2 smoothing factor"},
+                       "void fraction/l2 smoothing length",
+                       {},
+                       square_root});
+
+  s.value_aliases.push_back({ins + "/insertion method", "non_uniform", "volume"});
+
+  const std::string not_here = " has no counterpart in Eunoe";
+  s.refused = {
+      {ins + "/insertion direction sequence", "0, 1, 2",
+       "Eunoe fills the insertion lattice along x, then y, then z"},
+      {ins + "/initial velocity", "0, 0, 0",
+       "volume insertion starts particles at rest (the list and file methods give "
+       "velocities)"},
+      {ins + "/initial angular velocity", "0, 0, 0",
+       "volume insertion starts particles at rest (the list and file methods give "
+       "angular velocities)"},
+      {ins + "/insertion plane point", "", "plane insertion is not implemented"},
+      {ins + "/insertion plane normal vector", "", "plane insertion is not implemented"},
+      {ins + "/insertion plane threshold distance", "",
+       "plane insertion is not implemented"},
+      {ins + "/list of input files", "",
+       "Eunoe reads one CSV file, 'insertion file name', with a header naming its columns"},
+      {ins + "/remove particles", "false", "removal boxes are not implemented"},
+      {ins + "/removal box points coordinates", "", "removal boxes are not implemented"},
+      {lpp + "/particle type */surface energy particles", "0",
+       "cohesive contacts (JKR, DMT) are not implemented"},
+      {lpp + "/surface energy wall", "0",
+       "cohesive contacts (JKR, DMT) are not implemented"},
+      {lpp + "/particle type */custom diameters", "",
+       "the custom size distribution is not implemented (uniform, normal)"},
+      {lpp + "/particle type */custom probabilities", "",
+       "the custom size distribution is not implemented (uniform, normal)"},
+      {"model parameters/DMT cut-off threshold", "",
+       "cohesive contacts (JKR, DMT) are not implemented"},
+      {"model parameters/solver type", "dem",
+       "the DEM is always the same solver; the coupling is its own program"},
+      {"model parameters/contact detection/dynamic contact search size coefficient", "",
+       "the lists are rebuilt once a particle has moved half the skin, (neighborhood "
+       "threshold - 1) d_max / 2; Lethe's coefficient" +
+           not_here},
+      {"model parameters/load balancing/particle weight", "",
+       "the slabs are balanced by particle count; cell weights" + not_here},
+      {"model parameters/adaptive sparse contacts/enable adaptive sparse contacts", "false",
+       "adaptive sparse contacts are not implemented"},
+      {"boundary conditions/bc */beta", "0",
+       "Eunoe's outlet is the do-nothing condition, without Lethe's backflow penalisation"},
+  };
+  return s;
+}
+} // namespace
+
+const ParameterSyntax &lethe_syntax()
+{
+  static const ParameterSyntax s = make_lethe_syntax();
+  return s;
+}
+} // namespace eunoe::core
