@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../closures/check.h"
 
@@ -145,107 +147,82 @@ int main()
     check_true("gy alone -> g = 0, -3, -9.81 (the current default's other components)",
                get(prm, "lagrangian physical properties/g") == "0, -3, -9.81");
   }
+  // Input errors: each file, what its message must hold ("" = no error at all) and what
+  // it must not.
+  struct ErrorCase
+  {
+    std::string what, text;
+    std::vector<std::string> holds, lacks;
+  };
+  const std::vector<ErrorCase> cases = {
+      {"gz and g in one file: an error naming both forms and both lines",
+       "subsection lagrangian physical properties\n  set gz = -9.81\n"
+       "  set g = 0, 0, -9.81\nend\n",
+       {"case.prm", "lagrangian physical properties/gz' (line 2",
+        "lagrangian physical properties/g' (line 3"},
+       {}},
+      {"l2 smoothing factor and length in one file: an error naming both",
+       "subsection void fraction\n  set l2 smoothing length = 1e-3\n"
+       "  set l2 smoothing factor = 1e-6\nend\n",
+       {"l2 smoothing factor", "l2 smoothing length", "same parameter"},
+       {}},
+      {"negative l2 smoothing factor: an error naming the 2023 key and line 2",
+       "subsection void fraction\n  set l2 smoothing factor = -1\nend\n",
+       {"line 2", "l2 smoothing factor", "m2"},
+       {}},
+      {"'number of particle': unknown, names line 4, the subsection, 'number of particles'",
+       "\nsubsection lagrangian physical properties\n  subsection particle type 0\n"
+       "    set number of particle = 3\n  end\nend\n",
+       {"case.prm: line 4", "'number of particle'",
+        "lagrangian physical properties/particle type 0",
+        "did you mean 'number of particles'?"},
+       {}},
+      {"misspelt subsection: names it and the closest one",
+       "subsection lagrangian physical propertis\nend\n",
+       {"line 1", "unknown subsection 'lagrangian physical propertis'",
+        "did you mean 'lagrangian physical properties'?"},
+       {}},
+      {"a typo in a key moved to 'fluid dynamics': suggests 'tolerance'",
+       "subsection non-linear solver\n  set tolerence = 1\nend\n",
+       {"did you mean 'tolerance'?"},
+       {}},
+      {"a key near nothing: unknown, no suggestion",
+       "subsection insertion info\n  set colour = red\nend\n",
+       {"unknown key 'colour'"},
+       {"did you mean"}},
+      {"Lethe's 'insertion direction sequence = 1, 2, 0': refused, says why",
+       "subsection insertion info\n  set insertion direction sequence = 1, 2, 0\nend\n",
+       {"line 2", "does not implement", "then y, then z"},
+       {}},
+      {"the same keys with the values Eunoe has anyway (0, 1, 2; 0, 0, 0): accepted",
+       "subsection insertion info\n  set insertion direction sequence = 0,1,2\n"
+       "  set initial velocity = 0.0, 0.0, 0.0\nend\n",
+       {""},
+       {}},
+      {"surface energy 0.05 (cohesion): refused, says cohesion is not implemented",
+       "subsection lagrangian physical properties\n  subsection particle type 0\n"
+       "    set surface energy particles = 0.05\n  end\nend\n",
+       {"cohesive", "allowed: '0'"},
+       {}},
+      {"g with two components: an error naming line 2, the key and the pattern",
+       "subsection lagrangian physical properties\n  set g = 0, -9.81\nend\n",
+       {"line 2", "lagrangian physical properties/g", "does not match"},
+       {}},
+      {"a subsection without 'end': an error naming where it was opened",
+       "subsection insertion info\n  set insertion method = volume\n",
+       {"opened at line 1", "no 'end'"},
+       {}},
+  };
+  for (const auto &c : cases)
   {
     dealii::ParameterHandler prm;
-    const std::string m = parse("subsection lagrangian physical properties\n"
-                                "  set gz = -9.81\n  set g = 0, 0, -9.81\nend\n",
-                                prm);
-    check_true("gz and g in one file: an error naming both forms and both lines",
-               has(m, "case.prm") && has(m, "lagrangian physical properties/gz' (line 2") &&
-                   has(m, "lagrangian physical properties/g' (line 3"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection void fraction\n  set l2 smoothing length = 1e-3\n"
-              "  set l2 smoothing factor = 1e-6\nend\n",
-              prm);
-    check_true("l2 smoothing factor and length in one file: an error naming both",
-               has(m, "l2 smoothing factor") && has(m, "l2 smoothing length"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection void fraction\n  set l2 smoothing factor = -1\nend\n", prm);
-    check_true("negative l2 smoothing factor: an error naming the 2023 key and line 2",
-               has(m, "line 2") && has(m, "l2 smoothing factor") && has(m, "m2"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m = parse("\nsubsection lagrangian physical properties\n"
-                                "  subsection particle type 0\n"
-                                "    set number of particle = 3\n  end\nend\n",
-                                prm);
-    check_true("'number of particle': unknown, names line 4, the subsection and "
-               "'number of particles'",
-               has(m, "case.prm: line 4") && has(m, "'number of particle'") &&
-                   has(m, "lagrangian physical properties/particle type 0") &&
-                   has(m, "did you mean 'number of particles'?"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m = parse("subsection lagrangian physical propertis\nend\n", prm);
-    check_true("misspelt subsection: names it and the closest one",
-               has(m, "line 1") &&
-                   has(m, "unknown subsection 'lagrangian physical propertis'") &&
-                   has(m, "did you mean 'lagrangian physical properties'?"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection non-linear solver\n  set tolerence = 1\nend\n", prm);
-    check_true("a typo in a key moved to 'fluid dynamics': suggests 'tolerance'",
-               has(m, "did you mean 'tolerance'?"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection insertion info\n  set colour = red\nend\n", prm);
-    check_true("a key near nothing: unknown, no suggestion",
-               has(m, "unknown key 'colour'") && !has(m, "did you mean"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m = parse(
-        "subsection insertion info\n  set insertion direction sequence = 1, 2, 0\nend\n",
-        prm);
-    check_true("Lethe's 'insertion direction sequence = 1, 2, 0': refused, says why",
-               has(m, "line 2") && has(m, "does not implement") &&
-                   has(m, "then y, then z"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection insertion info\n  set insertion direction sequence = 0,1,2\n"
-              "  set initial velocity = 0.0, 0.0, 0.0\nend\n",
-              prm);
-    check_true(
-        "the same keys with the values Eunoe has anyway (0, 1, 2; 0, 0, 0): accepted",
-        m.empty());
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m = parse("subsection lagrangian physical properties\n"
-                                "  subsection particle type 0\n"
-                                "    set surface energy particles = 0.05\n  end\nend\n",
-                                prm);
-    check_true("surface energy 0.05 (cohesion): refused, says cohesion is not implemented",
-               has(m, "cohesive") && has(m, "allowed: '0'"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection lagrangian physical properties\n  set g = 0, -9.81\nend\n", prm);
-    check_true("g with two components: an error naming line 2, the key and the pattern",
-               has(m, "line 2") && has(m, "lagrangian physical properties/g") &&
-                   has(m, "does not match"));
-  }
-  {
-    dealii::ParameterHandler prm;
-    const std::string m =
-        parse("subsection insertion info\n  set insertion method = volume\n", prm);
-    check_true("a subsection without 'end': an error naming where it was opened",
-               has(m, "opened at line 1") && has(m, "no 'end'"));
+    const std::string m = parse(c.text, prm);
+    bool ok = true;
+    for (const auto &h : c.holds)
+      ok = ok && (h.empty() ? m.empty() : has(m, h));
+    for (const auto &l : c.lacks)
+      ok = ok && !has(m, l);
+    check_true(c.what, ok);
   }
   {
     // A 2023 key whose current key this program does not declare is unknown.

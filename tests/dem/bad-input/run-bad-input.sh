@@ -35,7 +35,7 @@ expect_error unknown_key 's|set young modulus particles           = 1e7|set youn
 expect_error unknown_key_number 's|    set number                            = 10|    set number of particle = 10|' "unknown key 'number of particle'.*did you mean 'number of particles'"
 # Both forms of one parameter (Lethe 2023 and today's), a Lethe key Eunoe refuses.
 expect_error both_forms 's|  set gz                       = -9.81|  set gz = -9.81\n  set g = 0, 0, -9.81|' "'lagrangian physical properties/gz' \(line 10, Lethe 2023 form\) and 'lagrangian physical properties/g' \(line 11, current form\) set the same parameter"
-expect_error refused_lethe_key 's|  set insertion frequency|  set insertion direction sequence = 2, 1, 0\n  set insertion frequency|' "insertion direction sequence.*Eunoe does not implement: Eunoe fills the insertion lattice along x, then y, then z"
+expect_error refused_lethe_key 's|^subsection insertion info|subsection insertion info\n  set insertion direction sequence = 2, 1, 0|' "insertion direction sequence.*Eunoe does not implement: Eunoe fills the insertion lattice along x, then y, then z"
 expect_error wall_law_force 's|^subsection mesh|subsection model parameters\n  set particle wall contact force method = hertz_mindlin_limit_force\nend\nsubsection mesh|' "particle wall contact force method.*always limits the overlap"
 # list insertion: a number that contradicts the list, a particle outside the mesh, two
 # that overlap at t = 0, an undeclared type.
