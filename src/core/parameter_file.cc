@@ -214,7 +214,8 @@ bool matches(const std::string &pattern, const std::vector<std::string> &path,
       continue;
     }
     const std::string head = p[i].substr(0, star), tail = p[i].substr(star + 1);
-    if (path[i].size() < head.size() + tail.size() || path[i].compare(0, head.size(), head) ||
+    if (path[i].size() < head.size() + tail.size() ||
+        path[i].compare(0, head.size(), head) ||
         path[i].compare(path[i].size() - tail.size(), tail.size(), tail))
       return false;
     if (captures)
@@ -323,8 +324,7 @@ struct AliasUse
 {
   std::size_t alias = 0;
   std::string new_path;
-  std::vector<std::string> slots;
-  std::vector<bool> set;
+  std::vector<std::string> slots; ///< the file's old values, else the new default's parts
   std::string first_old_key;
   unsigned int first_line = 0;
 };
@@ -399,8 +399,8 @@ void parse_parameter_string(dealii::ParameterHandler &prm, const std::string &te
   // 2. Sort each line: a declared key, a refused Lethe key, a 2023 form, or unknown.
   std::vector<Assignment> direct;
   std::map<std::string, unsigned int> direct_line;
-  std::map<std::string, AliasUse> uses; // by new path, in the order first met
-  std::vector<std::string> use_order;
+  std::map<std::string, AliasUse> uses; // by new path
+  std::vector<std::string> use_order;   // the new paths in the order first met
   for (const auto &a : assignments)
   {
     const std::string path = a.path();
@@ -463,7 +463,6 @@ void parse_parameter_string(dealii::ParameterHandler &prm, const std::string &te
       const std::string dflt = declared.defaults.at(new_path);
       u.slots = al.old_paths.size() == 1 ? std::vector<std::string>{dflt} : slots_of(dflt);
       u.slots.resize(al.old_paths.size());
-      u.set.assign(al.old_paths.size(), false);
       u.first_old_key = path;
       u.first_line = a.line;
       found = uses.emplace(new_path, u).first;
@@ -477,7 +476,6 @@ void parse_parameter_string(dealii::ParameterHandler &prm, const std::string &te
     {
       throw InputError(where(a.line) + "'" + path + "' = '" + a.value + "': " + e.what());
     }
-    found->second.set[slot] = true;
   }
 
   // 3. A 2023 form and the current form of one parameter: the file must choose.
