@@ -33,3 +33,7 @@ eunoe_add_test(NAME dem_restart_settled_bed_2 SOURCES restart_settled_bed.cc
 # Simulated time across a restart with another time step; a time end that is not a
 # multiple of the time step (issue 10, item 3; issue 9 section 3).
 eunoe_add_test(NAME dem_restart_time_step SOURCES restart_time_step.cc LIBRARIES core dem)
+
+# list insertion with 'list type' and counts from the list (issue 9).
+eunoe_add_test(NAME dem_list_insertion SOURCES list_insertion.cc LIBRARIES core dem
+               TIMEOUT 60)
