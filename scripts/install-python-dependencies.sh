@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Creates the Python virtual environment <repo>/.venv for the tools of contrib/ (the
 # post-processing package eunoe-post and the plot scripts of other areas) and installs
-# numpy, scipy, matplotlib, pyvista, pytest and ./contrib/postprocessing into it.
+# numpy, scipy, matplotlib, pyvista, pytest, sympy (tests/fluid/generate_manufactured_flow.py)
+# and ./contrib/postprocessing into it.
 # Idempotent: when everything is already there it only checks and returns in seconds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +23,7 @@ pkg_dir="$repo/contrib/postprocessing"
 # checkout (editable, so edits to contrib/postprocessing need no re-install).
 if "$py" - "$pkg_dir" <<'PY' 2>/dev/null
 import sys, pathlib
-import numpy, scipy, matplotlib, pyvista, pytest  # noqa: F401
+import numpy, scipy, matplotlib, pyvista, pytest, sympy  # noqa: F401
 import eunoe_post
 src = pathlib.Path(sys.argv[1]).resolve() / "src"
 sys.exit(0 if pathlib.Path(eunoe_post.__file__).resolve().is_relative_to(src) else 1)
@@ -33,6 +34,6 @@ then
 fi
 pip_opts=(-q --disable-pip-version-check)
 "$py" -m pip install "${pip_opts[@]}" --upgrade pip setuptools wheel
-"$py" -m pip install "${pip_opts[@]}" numpy scipy matplotlib pyvista pytest
+"$py" -m pip install "${pip_opts[@]}" numpy scipy matplotlib pyvista pytest sympy
 "$py" -m pip install "${pip_opts[@]}" -e "$pkg_dir"
 echo "install-python-dependencies.sh: installed into $venv"

@@ -9,3 +9,7 @@ eunoe_add_test(NAME closures_saffman_mei SOURCES saffman_mei.cc
                LIBRARIES core closures TIMEOUT 60)
 eunoe_add_test(NAME closures_water_properties SOURCES water_properties.cc
                LIBRARIES core closures TIMEOUT 60)
+# Zero slip (finite, continuous beta) and void fractions outside (0, 1] (issue 10, 11-12).
+eunoe_add_test(NAME closures_drag_zero_slip_eps_bounds
+               SOURCES drag_zero_slip_and_void_fraction_bounds.cc
+               LIBRARIES core closures TIMEOUT 60)

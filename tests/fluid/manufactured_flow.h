@@ -3,82 +3,97 @@
 //   u = f(t) (sin^2(pi x) sin(2 pi y), -sin(2 pi x) sin^2(pi y))   (div u = 0)
 //   p = f(t) cos(pi x) cos(pi y)                                    (kinematic)
 //   eps = 0.7 + 0.2 g(t) sin(pi x + 0.3) cos(pi y)   (or 1 for Navier-Stokes)
-// with f = 1 + t, g = 1 + t/2 when transient (linear in t: BDF1 and BDF2 are exact in
-// time, so the measured error is the spatial one). The source is the strong residual of
-// the exact fields in the form the solver discretises (doc/fluid.md):
-//   model A: eps (u_t + (u.grad) u) + eps grad p - div(eps nu grad u) - s = 0
+// or, with `polynomial` (time convergence test), a flow in the Q2 space, which Q2-Q2
+// elements represent exactly, so that only the time discretisation errs:
+//   u = f(t) (2 x^2 y + x/2, -2 x y^2 - y/2), p = f(t) (x y - 1/4),
+//   eps = 0.7 + 0.2 g(t) (x + y) / 2.
+// Time factors: f = g = 1 (steady); f = 1 + t, g = 1 + t/2 (linear in t: BDF1 and BDF2
+// are exact in time, so the measured error is the spatial one); or, for the time
+// convergence test, f = 1 + sin(2 t) / 2, g = 1 + sin(3 t) / 4 (nonlinear in t).
+// The fields and the source terms (momentum per unit mass, mass source) come from
+// manufactured_flow_generated.h, which generate_manufactured_flow.py derives with sympy
+// from the model equations (MODELS.md), independently of the solver's code:
+//   model A: eps (u_t + (u.grad) u) + eps grad p - eps nu lap u - s = 0
 //   model B: eps (u_t + (u.grad) u) + grad p - nu lap u - s = 0
 //   continuity: eps_t + div(eps u) - s_mass = 0.
 
+#include "manufactured_flow_generated.h"
+
 #include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/lac/vector.h>
 
+#include <array>
 #include <cmath>
 
 namespace eunoe::fluid::test
 {
 struct ManufacturedFlow
 {
+  enum class Time
+  {
+    constant,
+    linear,
+    nonlinear
+  };
   double nu = 0.1;
   bool model_a = true;
   bool vans = true;
-  bool transient = false;
+  bool transient = false; ///< linear time factors (unless `time` is set to nonlinear)
+  Time time = Time::constant;
+  bool polynomial = false; ///< the flow in the Q2 space instead of the trigonometric one
 
   struct Fields
   {
-    dealii::Tensor<1, 2> u, lap_u, u_t, grad_p, grad_eps;
-    dealii::Tensor<2, 2> grad_u;
-    double p = 0, eps = 1, eps_t = 0;
+    dealii::Tensor<1, 2> u;
+    double p = 0, eps = 1;
   };
+
+  /// f, df/dt, g, dg/dt at @p t.
+  std::array<double, 4> time_factors(const double t) const
+  {
+    const Time shape = time == Time::constant && transient ? Time::linear : time;
+    if (shape == Time::linear)
+      return {{1 + t, 1., 1 + 0.5 * t, 0.5}};
+    if (shape == Time::nonlinear)
+      return {{1 + 0.5 * std::sin(2 * t), std::cos(2 * t), 1 + 0.25 * std::sin(3 * t),
+               0.75 * std::cos(3 * t)}};
+    return {{1., 0., 1., 0.}};
+  }
 
   Fields at(const dealii::Point<2> &pt, const double t) const
   {
-    const double x = pt[0], y = pt[1], pi = M_PI;
-    const double f = transient ? 1 + t : 1., df = transient ? 1. : 0.;
-    const double g = transient ? 1 + 0.5 * t : 1., dg = transient ? 0.5 : 0.;
-    const double sx = std::sin(pi * x), sy = std::sin(pi * y);
-    const double s2x = std::sin(2 * pi * x), s2y = std::sin(2 * pi * y);
-    const double c2x = std::cos(2 * pi * x), c2y = std::cos(2 * pi * y);
+    const auto tf = time_factors(t);
+    double v[4];
+    const double e0 = vans ? 0.7 : 1., e1 = vans ? 0.2 : 0.;
+    if (polynomial)
+      generated::exact_fields_polynomial(pt[0], pt[1], tf[0], tf[2], e0, e1, v);
+    else
+      generated::exact_fields(pt[0], pt[1], tf[0], tf[2], e0, e1, v);
     Fields F;
-    const double u1 = sx * sx * s2y, u2 = -s2x * sy * sy;
-    F.u[0] = f * u1;
-    F.u[1] = f * u2;
-    F.u_t[0] = df * u1;
-    F.u_t[1] = df * u2;
-    F.grad_u[0][0] = f * pi * s2x * s2y;
-    F.grad_u[0][1] = f * 2 * pi * sx * sx * c2y;
-    F.grad_u[1][0] = -f * 2 * pi * c2x * sy * sy;
-    F.grad_u[1][1] = -f * pi * s2x * s2y;
-    F.lap_u[0] = f * (2 * pi * pi * c2x * s2y - 4 * pi * pi * sx * sx * s2y);
-    F.lap_u[1] = f * (4 * pi * pi * s2x * sy * sy - 2 * pi * pi * s2x * c2y);
-    F.p = f * std::cos(pi * x) * std::cos(pi * y);
-    F.grad_p[0] = -f * pi * sx * std::cos(pi * y);
-    F.grad_p[1] = -f * pi * std::cos(pi * x) * sy;
-    if (vans)
-    {
-      const double a = std::sin(pi * x + 0.3), b = std::cos(pi * y);
-      F.eps = 0.7 + 0.2 * g * a * b;
-      F.eps_t = 0.2 * dg * a * b;
-      F.grad_eps[0] = 0.2 * g * pi * std::cos(pi * x + 0.3) * b;
-      F.grad_eps[1] = -0.2 * g * pi * a * sy;
-    }
+    F.u[0] = v[0];
+    F.u[1] = v[1];
+    F.p = v[2];
+    F.eps = v[3];
     return F;
   }
 
   /// Momentum source (components 0, 1) and mass source (component 2).
   dealii::Vector<double> source(const dealii::Point<2> &pt, const double t) const
   {
-    const Fields F = at(pt, t);
-    dealii::Tensor<1, 2> r = F.eps * (F.u_t + F.grad_u * F.u);
-    if (model_a)
-      r += F.eps * F.grad_p - F.eps * nu * F.lap_u - nu * (F.grad_u * F.grad_eps);
-    else
-      r += F.grad_p - nu * F.lap_u;
+    const auto tf = time_factors(t);
+    const double e0 = vans ? 0.7 : 1., e1 = vans ? 0.2 : 0.;
+    double v[3];
+    const auto source =
+        polynomial ? (model_a ? generated::source_model_a_polynomial
+                              : generated::source_model_b_polynomial)
+                   : (model_a ? generated::source_model_a : generated::source_model_b);
+    source(pt[0], pt[1], tf[0], tf[1], tf[2], tf[3], e0, e1, nu, v);
     dealii::Vector<double> s(3);
-    s[0] = r[0];
-    s[1] = r[1];
-    s[2] = F.eps_t + F.eps * trace(F.grad_u) + F.u * F.grad_eps;
+    s[0] = v[0];
+    s[1] = v[1];
+    s[2] = v[2];
     return s;
   }
 };

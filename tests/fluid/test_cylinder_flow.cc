@@ -11,6 +11,16 @@
 //      O(h^2): the nodal interpolation of the parabola at the inlet (-0.8 % at
 //      refinement 3) and the PSPG term, whose strong residual lacks nu lap u for Q1 and
 //      lets -tau grad p pass the inlet (another -0.7 %): -1.2 % in all at refinement 3.
+//      Mass (issue 10, item 9): the flux through the outlet face equals the inlet's to
+//      1e-6 (the continuity equation tested with q = 1 is the global balance); the
+//      flux between the sections is below the inlet's by the PSPG flux: the discrete
+//      continuity (div u, q) + (tau r_m, grad q) = 0 conserves u - tau r_m, not u, so a
+//      cross-section passes Q_in + int tau r_m,x dA. In fully developed flow with Q1
+//      elements r_m,x = dp/dx = -8 nu U_mean / R^2 (the Q1 strong residual has no
+//      nu lap u) and tau <= h^2 / (12 nu) (Eq. 2.87, viscous limit), so
+//      0 <= 1 - Q_sec / Q_in <= (2/3) (h_max / R)^2, h_max the largest equivalent
+//      diameter of a cell (asserted; refinement 3, h_max = 7.1 mm: bound 1.35 %,
+//      measured 0.72 %; outlet / inlet - 1 measured 2.5e-10).
 //  (2) slip wall, uniform inlet U: the plug flow u = (U, 0, 0), p = 0 is kept exactly
 //      (to the solver tolerance), with the Q1 and the Q2 mapping.
 // Arguments: poiseuille:<initial refinement>:<mapping order>[:<Re>] and
@@ -23,6 +33,7 @@
 #include "parse_case.h"
 
 #include <eunoe/fluid/solver/fluid_dynamics_vans.h>
+#include <eunoe/fluid/solver/stabilization.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -112,8 +123,9 @@ double pressure_at(const std::vector<std::pair<double, double>> &profile, double
   return p;
 }
 
-// Mean axial velocity over the discrete inlet face (the flux divided by pi R^2).
-double inlet_mean_velocity(const FluidDynamicsVANS<3> &solver)
+// Mean axial velocity over the discrete boundary face @p id (the flux of u_x divided by
+// pi R^2): 1 the inlet, 2 the outlet.
+double face_mean_velocity(const FluidDynamicsVANS<3> &solver, const unsigned int id)
 {
   const auto &dof = solver.dof_handler();
   const dealii::QGauss<2> quadrature(dof.get_fe().degree + 2);
@@ -125,7 +137,7 @@ double inlet_mean_velocity(const FluidDynamicsVANS<3> &solver)
   for (const auto &cell : dof.active_cell_iterators())
     if (cell->is_locally_owned())
       for (const auto f : cell->face_indices())
-        if (cell->at_boundary(f) && cell->face(f)->boundary_id() == 1)
+        if (cell->at_boundary(f) && cell->face(f)->boundary_id() == id)
         {
           fv.reinit(cell, f);
           fv[ux].get_function_values(solver.solution(), u);
@@ -171,8 +183,18 @@ bool poiseuille(const Config &c)
   // Hagen-Poiseuille, dp = 8 mu L U_mean / R^2, for the mean velocity U_mean of the
   // flow that passes between the two sections (asserted), and for the prescribed U
   // (printed: the Q1 discretisation loses O(h^2) of the flux, see the header).
-  const double u_in = inlet_mean_velocity(solver);
+  const double u_in = face_mean_velocity(solver, 1);
+  const double u_out = face_mean_velocity(solver, 2);
   const double u_sec = section_mean_velocity(solver);
+  double h_max = 0;
+  for (const auto &cell : solver.triangulation().active_cell_iterators())
+    if (cell->is_locally_owned())
+      h_max = std::max(h_max, equivalent_diameter<3>(cell->measure()));
+  h_max = dealii::Utilities::MPI::max(h_max, MPI_COMM_WORLD);
+  const double global_balance = u_out / u_in - 1, section_loss = 1 - u_sec / u_in;
+  const double loss_bound = 2. / 3. * (h_max / R) * (h_max / R);
+  const bool mass_ok =
+      std::abs(global_balance) <= 1e-6 && section_loss >= 0 && section_loss <= loss_bound;
   const double hp = 8 * rho * nu * (x_b - x_a) / (R * R);
   const double rel = dp / (hp * u_sec) - 1, rel_nominal = dp / (hp * U) - 1;
   const bool converged = solver.last_residual() <= 1e-13;
@@ -185,7 +207,11 @@ bool poiseuille(const Config &c)
         << " (need |.| < 0.01); for the prescribed U " << hp * U
         << " Pa, relative difference " << rel_nominal << "; Newton "
         << (converged ? "converged" : "NOT converged") << std::endl;
-  return converged && std::abs(rel) < 0.01;
+  out() << "  mass: outlet / inlet flux - 1 = " << global_balance
+        << " (need |.| <= 1e-6); section flux deficit 1 - Q_sec / Q_in = " << section_loss
+        << " (need 0 <= . <= (2/3)(h_max/R)^2 = " << loss_bound << ", h_max = " << h_max
+        << " m): " << (mass_ok ? "PASS" : "FAIL") << std::endl;
+  return converged && std::abs(rel) < 0.01 && mass_ok;
 }
 
 bool plug(const Config &c)

@@ -4,6 +4,9 @@
 // energy, L2 error against the exact solution and the axial pressure profile.
 // Cases: a VANS model B manufactured solution (BDF2, AMG) and a Taylor-Green vortex
 // (periodic in both directions, ILU).
+// usage: test_fluid_ranks [relative tolerance, default 1e-7]. ctest runs it on 2 ranks
+// with 1e-7 (fluid_ranks) and on 3 and 4 ranks, oversubscribed, with 1e-10
+// (fluid_ranks_3, fluid_ranks_4; issue 9, section 4).
 #include "manufactured_flow.h"
 #include "parse_case.h"
 
@@ -19,6 +22,8 @@ using namespace eunoe::fluid;
 
 namespace
 {
+double tolerance = 1e-7;
+
 std::vector<double> diagnostics(MPI_Comm comm, const FluidParameters &parameters,
                                 const test::ManufacturedFlow *flow)
 {
@@ -56,13 +61,13 @@ bool compare(const std::string &name, const FluidParameters &parameters,
     scale = std::max(scale, std::abs(serial[i]));
     diff = std::max(diff, std::abs(serial[i] - parallel[i]));
   }
-  const bool ok = parallel.size() == serial.size() && diff <= 1e-7 * scale;
+  const bool ok = parallel.size() == serial.size() && diff <= tolerance * scale;
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::cout << name << ": kinetic energy " << serial[0] << " (1 rank) vs " << parallel[0]
               << " (" << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
               << " ranks); max difference of " << serial.size() << " diagnostics " << diff
-              << " relative to " << scale << " (need <= 1e-7): " << (ok ? "PASS" : "FAIL")
-              << std::endl;
+              << " relative to " << scale << " (need <= " << tolerance
+              << " relative): " << (ok ? "PASS" : "FAIL") << std::endl;
   return ok;
 }
 } // namespace
@@ -70,6 +75,8 @@ bool compare(const std::string &name, const FluidParameters &parameters,
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (argc > 1)
+    tolerance = std::stod(argv[1]);
   const std::string solver_text = "subsection non-linear solver\n set tolerance = 1e-12\n"
                                   " set max iterations = 15\nend\n";
   bool ok = true;

@@ -178,6 +178,7 @@ void VANSAssembler<dim>::reinit(
   x_.assign(nd, 0.);
   x1_.assign(dim * n, 0.); // velocity only
   x2_.assign(dim * n, 0.);
+  xs_.assign(dim * n, 0.);
   e_.assign(n, 0.);
   e1_.assign(n, 0.);
   e2_.assign(n, 0.);
@@ -227,6 +228,12 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       for (unsigned int I = 0; I < dim * n; ++I)
         x2_[I] = o2[sl[I]];
     }
+  }
+  if (in.stabilization_velocity)
+  {
+    const double *o = in.stabilization_velocity->trilinos_vector()[0];
+    for (unsigned int I = 0; I < dim * n; ++I)
+      xs_[I] = o[sl[I]];
   }
   const int *el = &eps_lid_[cell * n];
   {
@@ -396,6 +403,17 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       unorm2 += u[d] * u[d];
     }
     const double r_c = eps_t + eps * div + ugeps - s_mass;
+    if (in.stabilization_velocity)
+    {
+      unorm2 = 0;
+      for (unsigned int c = 0; c < dim; ++c)
+      {
+        double v = 0;
+        for (unsigned int s = 0; s < n; ++s)
+          v += xs_[c * n + s] * N[s];
+        unorm2 += v * v;
+      }
+    }
     const double unorm = std::sqrt(unorm2);
     const double tau = gls_tau(in.inverse_dt, unorm, h, nu);
     const double gamma = in.grad_div ? grad_div_gamma(unorm, h, nu) : 0.;

@@ -46,9 +46,13 @@ public:
     const dealii::Function<dim> *beta_function = nullptr; ///< beta(x)
     const VectorType *force = nullptr;                    ///< explicit force (N/m^3)
     const dealii::Function<dim> *source = nullptr;        ///< dim+1: momentum, mass source
-    unsigned int bdf_order = 1;                           ///< 0: steady
-    std::array<double, 3> alpha = {{0., 0., 0.}};         ///< BDF coefficients
-    double inverse_dt = 0;                                ///< 0: steady (tau without 1/dt)
+    /// The velocity of tau and gamma (the Jacobian holds them frozen); null: the iterate.
+    /// The Jacobian test (tests/fluid/test_jacobian.cc) fixes it to compare the Jacobian
+    /// with finite differences of the residual.
+    const VectorType *stabilization_velocity = nullptr;
+    unsigned int bdf_order = 1;                   ///< 0: steady
+    std::array<double, 3> alpha = {{0., 0., 0.}}; ///< BDF coefficients
+    double inverse_dt = 0;                        ///< 0: steady (tau without 1/dt)
     double nu = 0, inverse_density = 1;
     bool model_a = true, grad_div = false, eps_time_derivative = false;
   };
@@ -98,7 +102,7 @@ private:
 
   // Scratch of one cell (sized in reinit): nodal values and the local system in
   // (component, shape) order.
-  std::vector<double> x_, x1_, x2_, e_, e1_, e2_, b_, f_;
+  std::vector<double> x_, x1_, x2_, e_, e1_, e2_, b_, f_, xs_;
   std::vector<double> K_, R_, Ks_;
   std::vector<double> t_diag_, t_lap_, t_uN_, t_D_, t_S_, t_W_, t_dot_, t_Nw_, t_dmL_;
   std::vector<double> q_beta_;
