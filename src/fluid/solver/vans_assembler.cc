@@ -175,24 +175,26 @@ void VANSAssembler<dim>::reinit(
     ++c;
   }
 
-  x_.assign(nd, 0.);
-  x1_.assign(dim * n, 0.); // velocity only
-  x2_.assign(dim * n, 0.);
-  xs_.assign(dim * n, 0.);
-  e_.assign(n, 0.);
-  e1_.assign(n, 0.);
-  e2_.assign(n, 0.);
-  b_.assign(n, 0.);
-  f_.assign(dim * n, 0.);
-  K_.assign(nd * nd, 0.);
-  R_.assign(nd, 0.);
-  Ks_.assign(n * n, 0.);
-  for (auto *v : {&t_diag_, &t_lap_, &t_uN_, &t_S_, &t_W_, &t_dot_, &t_Nw_, &t_dmL_})
+  node_solution_.assign(nd, 0.);
+  node_old_velocity_.assign(dim * n, 0.); // velocity only
+  node_older_velocity_.assign(dim * n, 0.);
+  node_stabilization_velocity_.assign(dim * n, 0.);
+  node_eps_.assign(n, 0.);
+  node_eps_old_.assign(n, 0.);
+  node_eps_older_.assign(n, 0.);
+  node_beta_.assign(n, 0.);
+  node_force_.assign(dim * n, 0.);
+  cell_jacobian_.assign(nd * nd, 0.);
+  cell_residual_.assign(nd, 0.);
+  cell_schur_.assign(n * n, 0.);
+  for (auto *v :
+       {&trial_galerkin_jxw_, &trial_strong_momentum_jxw_, &advected_shape_,
+        &same_component_row_, &convection_gradient_row_, &shape_gradient_dot_, &shape_jxw_})
     v->assign(n, 0.);
-  t_D_.assign(dim * n, 0.);
-  q_beta_.assign(nq, 0.);
-  q_source_.assign(nq, Vector<double>(dim + 1));
-  q_points_.resize(nq);
+  trial_continuity_jxw_.assign(dim * n, 0.);
+  qp_beta_.assign(nq, 0.);
+  qp_source_.assign(nq, Vector<double>(dim + 1));
+  qp_points_.resize(nq);
   cell_matrix_.reinit(nd, nd);
   schur_matrix_.reinit(n, n);
   cell_rhs_.reinit(nd);
@@ -216,40 +218,40 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
   const int *sl = &sol_lid_[cell * nd];
   const double *sol = in.solution->trilinos_vector()[0];
   for (unsigned int I = 0; I < nd; ++I)
-    x_[I] = sol[sl[I]];
+    node_solution_[I] = sol[sl[I]];
   if (transient)
   {
     const double *o = in.old[0]->trilinos_vector()[0];
     for (unsigned int I = 0; I < dim * n; ++I)
-      x1_[I] = o[sl[I]];
+      node_old_velocity_[I] = o[sl[I]];
     if (bdf2)
     {
       const double *o2 = in.old[1]->trilinos_vector()[0];
       for (unsigned int I = 0; I < dim * n; ++I)
-        x2_[I] = o2[sl[I]];
+        node_older_velocity_[I] = o2[sl[I]];
     }
   }
   if (in.stabilization_velocity)
   {
     const double *o = in.stabilization_velocity->trilinos_vector()[0];
     for (unsigned int I = 0; I < dim * n; ++I)
-      xs_[I] = o[sl[I]];
+      node_stabilization_velocity_[I] = o[sl[I]];
   }
   const int *el = &eps_lid_[cell * n];
   {
     const double *e0 = in.eps[0]->trilinos_vector()[0];
     for (unsigned int s = 0; s < n; ++s)
-      e_[s] = e0[el[s]];
+      node_eps_[s] = e0[el[s]];
     if (use_eps_t)
     {
       const double *ep1 = in.eps[1]->trilinos_vector()[0];
       for (unsigned int s = 0; s < n; ++s)
-        e1_[s] = ep1[el[s]];
+        node_eps_old_[s] = ep1[el[s]];
       if (bdf2)
       {
         const double *ep2 = in.eps[2]->trilinos_vector()[0];
         for (unsigned int s = 0; s < n; ++s)
-          e2_[s] = ep2[el[s]];
+          node_eps_older_[s] = ep2[el[s]];
       }
     }
   }
@@ -257,32 +259,32 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
   {
     const double *bv = in.beta->trilinos_vector()[0];
     for (unsigned int s = 0; s < n; ++s)
-      b_[s] = bv[el[s]];
+      node_beta_[s] = bv[el[s]];
   }
   if (in.force)
   {
     const double *fv = in.force->trilinos_vector()[0];
     const int *fl = &force_lid_[cell * dim * n];
     for (unsigned int I = 0; I < dim * n; ++I)
-      f_[I] = fv[fl[I]];
+      node_force_[I] = fv[fl[I]];
   }
   if ((!in.beta && in.beta_function) || in.source)
   {
     std::copy(points_.begin() + cell * nq, points_.begin() + (cell + 1) * nq,
-              q_points_.begin());
+              qp_points_.begin());
     if (!in.beta && in.beta_function)
-      in.beta_function->value_list(q_points_, q_beta_);
+      in.beta_function->value_list(qp_points_, qp_beta_);
     if (in.source)
-      in.source->vector_value_list(q_points_, q_source_);
+      in.source->vector_value_list(qp_points_, qp_source_);
   }
 
-  std::fill(R_.begin(), R_.end(), 0.);
+  std::fill(cell_residual_.begin(), cell_residual_.end(), 0.);
   if (matrix)
-    std::fill(K_.begin(), K_.end(), 0.);
+    std::fill(cell_jacobian_.begin(), cell_jacobian_.end(), 0.);
   if (schur)
-    std::fill(Ks_.begin(), Ks_.end(), 0.);
+    std::fill(cell_schur_.begin(), cell_schur_.end(), 0.);
   const double h = h_[cell];
-  double *uN = t_uN_.data();
+  double *uN = advected_shape_.data();
 
   for (unsigned int q = 0; q < nq; ++q)
   {
@@ -296,7 +298,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
     double p = 0, eps = 0, eps_t = 0;
     for (unsigned int c = 0; c < dim; ++c)
     {
-      const double *xc = &x_[c * n];
+      const double *xc = &node_solution_[c * n];
       double v = 0, l = 0;
       for (unsigned int s = 0; s < n; ++s)
       {
@@ -316,14 +318,14 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       u_t[c] = 0;
       if (transient)
       {
-        const double *x1 = &x1_[c * n];
+        const double *x1 = &node_old_velocity_[c * n];
         double v1 = 0;
         for (unsigned int s = 0; s < n; ++s)
           v1 += x1[s] * N[s];
         u_t[c] = a0 * v + a1 * v1;
         if (bdf2)
         {
-          const double *x2 = &x2_[c * n];
+          const double *x2 = &node_older_velocity_[c * n];
           double v2 = 0;
           for (unsigned int s = 0; s < n; ++s)
             v2 += x2[s] * N[s];
@@ -332,11 +334,11 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       }
     }
     {
-      const double *xp = &x_[dim * n];
+      const double *xp = &node_solution_[dim * n];
       for (unsigned int s = 0; s < n; ++s)
       {
         p += xp[s] * N[s];
-        eps += e_[s] * N[s];
+        eps += node_eps_[s] * N[s];
       }
       for (unsigned int e = 0; e < dim; ++e)
       {
@@ -345,7 +347,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
         for (unsigned int s = 0; s < n; ++s)
         {
           g += xp[s] * Ge[s];
-          ge += e_[s] * Ge[s];
+          ge += node_eps_[s] * Ge[s];
         }
         gp[e] = g;
         geps[e] = ge;
@@ -356,38 +358,40 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       double v1 = 0, v2 = 0;
       for (unsigned int s = 0; s < n; ++s)
       {
-        v1 += e1_[s] * N[s];
-        v2 += e2_[s] * N[s];
+        v1 += node_eps_old_[s] * N[s];
+        v2 += node_eps_older_[s] * N[s];
       }
       eps_t = a0 * eps + a1 * v1 + (bdf2 ? a2 * v2 : 0.);
     }
     double beta = 0;
     if (in.beta)
       for (unsigned int s = 0; s < n; ++s)
-        beta += b_[s] * N[s];
+        beta += node_beta_[s] * N[s];
     else if (in.beta_function)
-      beta = q_beta_[q];
+      beta = qp_beta_[q];
     const double b = beta * in.inverse_density;
     double f[dim], src[dim], s_mass = 0;
     for (unsigned int d = 0; d < dim; ++d)
     {
       f[d] = 0;
-      src[d] = in.source ? q_source_[q][d] : 0.;
+      src[d] = in.source ? qp_source_[q][d] : 0.;
       if (in.force)
       {
-        const double *fd = &f_[d * n];
+        const double *fd = &node_force_[d * n];
         for (unsigned int s = 0; s < n; ++s)
           f[d] += fd[s] * N[s];
         f[d] *= in.inverse_density;
       }
     }
     if (in.source)
-      s_mass = q_source_[q][dim];
+      s_mass = qp_source_[q][dim];
 
-    // Strong residuals of momentum and continuity (doc/fluid.md).
+    // Strong residuals of momentum and continuity (doc/fluid.md). Model A's viscous
+    // term is eps div tau = eps nu lap u (thesis Eq. 2.26a, MODELS.md); its weak form
+    // (nu grad u, grad(eps w)) = (eps nu grad u, grad w) + (nu (grad u) grad eps, w).
     const double cp = model_a ? eps : 1.; // pressure and viscous weight
     const double cpnu = cp * nu;
-    double m0[dim], r_m[dim], div = 0, ugeps = 0, unorm2 = 0;
+    double m0[dim], r_m[dim], viscous_eps[dim], div = 0, ugeps = 0, unorm2 = 0;
     for (unsigned int d = 0; d < dim; ++d)
     {
       double adv = 0, ge = 0;
@@ -396,8 +400,9 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
         adv += gu[d][e] * u[e];
         ge += gu[d][e] * geps[e];
       }
+      viscous_eps[d] = model_a ? nu * ge : 0.; // nu (grad u) grad eps
       m0[d] = eps * (u_t[d] + adv) + b * u[d] - f[d] - src[d];
-      r_m[d] = m0[d] + cp * gp[d] - cpnu * lapu[d] - (model_a ? nu * ge : 0.);
+      r_m[d] = m0[d] + cp * gp[d] - cpnu * lapu[d];
       div += gu[d][d];
       ugeps += u[d] * geps[d];
       unorm2 += u[d] * u[d];
@@ -410,7 +415,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       {
         double v = 0;
         for (unsigned int s = 0; s < n; ++s)
-          v += xs_[c * n + s] * N[s];
+          v += node_stabilization_velocity_[c * n + s] * N[s];
         unorm2 += v * v;
       }
     }
@@ -428,9 +433,9 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
     }
     for (unsigned int a = 0; a < dim; ++a)
     {
-      double *Ra = &R_[a * n];
+      double *Ra = &cell_residual_[a * n];
       const double *Ga = G + a * n;
-      const double ca = (m0[a] - (model_a ? p * geps[a] : 0.)) * JxW;
+      const double ca = (m0[a] + viscous_eps[a] - (model_a ? p * geps[a] : 0.)) * JxW;
       const double ta = tau * r_m[a] * JxW;
       const double pa = (-cp * p + gamma * r_c) * JxW;
       double gw[dim];
@@ -445,7 +450,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       }
     }
     {
-      double *Rp = &R_[dim * n];
+      double *Rp = &cell_residual_[dim * n];
       double trm[dim];
       for (unsigned int e = 0; e < dim; ++e)
         trm[e] = tau * r_m[e] * JxW;
@@ -463,21 +468,28 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
 
     // Jacobian in the direction of the trial functions (c, j), tau and gamma frozen:
     // the block form of the linearisation written out in doc/fluid.md ("Assembly").
-    double *diag = t_diag_.data(), *lapj = t_lap_.data(), *D = t_D_.data();
-    double *Nw = t_Nw_.data(), *dmL = t_dmL_.data(), *S = t_S_.data(), *W = t_W_.data();
-    double *dot = t_dot_.data();
+    double *galerkin = trial_galerkin_jxw_.data(),
+           *strong = trial_strong_momentum_jxw_.data();
+    double *continuity = trial_continuity_jxw_.data(), *njw = shape_jxw_.data();
+    double *same = same_component_row_.data(),
+           *convection = convection_gradient_row_.data();
+    double *gdot = shape_gradient_dot_.data();
     for (unsigned int j = 0; j < n; ++j)
     {
-      diag[j] = eps * (a0 * N[j] + uN[j]) + b * N[j];
-      double lj = cpnu * L[j];
+      // Transient, convection by u and drag of the trial function in its own component;
+      // the strong viscous term c nu lap N_j; [A] nu grad N_j . grad eps from the
+      // Galerkin term (nu (grad u) grad eps, w).
+      const double reaction = eps * (a0 * N[j] + uN[j]) + b * N[j];
+      const double viscous = cpnu * L[j];
+      double ge = 0;
       if (model_a)
         for (unsigned int e = 0; e < dim; ++e)
-          lj += nu * G[e * n + j] * geps[e];
-      lapj[j] = lj;
+          ge += G[e * n + j] * geps[e];
+      galerkin[j] = (reaction + nu * ge) * JxW;
+      strong[j] = (reaction - viscous) * JxW;
       for (unsigned int c = 0; c < dim; ++c)
-        D[c * n + j] = (eps * G[c * n + j] + N[j] * geps[c]) * JxW;
-      Nw[j] = N[j] * JxW;
-      dmL[j] = (diag[j] - lj) * JxW;
+        continuity[c * n + j] = (eps * G[c * n + j] + N[j] * geps[c]) * JxW;
+      njw[j] = N[j] * JxW;
     }
     const double tcp = tau * cp * JxW, cpnuw = cpnu * JxW, wschur = 2. * tau * cp * JxW;
     for (unsigned int si = 0; si < n; ++si)
@@ -492,34 +504,34 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
         double g = 0;
         for (unsigned int d = 0; d < dim; ++d)
           g += G[d * n + sj] * gi[d];
-        dot[sj] = g;
-        S[sj] = diag[sj] * Ntw - lapj[sj] * tuiw + cpnuw * g;
-        W[sj] = eps * N[sj] * Ntw;
+        gdot[sj] = g;
+        same[sj] = galerkin[sj] * Ni + strong[sj] * tui + cpnuw * g;
+        convection[sj] = eps * N[sj] * Ntw;
       }
       for (unsigned int a = 0; a < dim; ++a)
       {
-        double *row = &K_[(a * n + si) * nd];
+        double *row = &cell_jacobian_[(a * n + si) * nd];
         const double ga = gamma * gi[a], ta = tau * r_m[a];
         for (unsigned int c = 0; c < dim; ++c)
         {
           double *Kr = row + c * n;
           const double g = gu[a][c], tc = ta * gi[c];
-          const double *Dc = D + c * n;
+          const double *Dc = continuity + c * n;
           if (a == c)
             for (unsigned int sj = 0; sj < n; ++sj)
-              Kr[sj] += S[sj] + g * W[sj] + ga * Dc[sj] + tc * Nw[sj];
+              Kr[sj] += same[sj] + g * convection[sj] + ga * Dc[sj] + tc * njw[sj];
           else
             for (unsigned int sj = 0; sj < n; ++sj)
-              Kr[sj] += g * W[sj] + ga * Dc[sj] + tc * Nw[sj];
+              Kr[sj] += g * convection[sj] + ga * Dc[sj] + tc * njw[sj];
         }
         double *Kp = row + dim * n;
         const double *Ga = G + a * n;
         const double pa = cp * gi[a] + (model_a ? geps[a] * Ni : 0.);
         const double ct = cp * tuiw;
         for (unsigned int sj = 0; sj < n; ++sj)
-          Kp[sj] += ct * Ga[sj] - Nw[sj] * pa;
+          Kp[sj] += ct * Ga[sj] - njw[sj] * pa;
       }
-      double *row = &K_[(dim * n + si) * nd];
+      double *row = &cell_jacobian_[(dim * n + si) * nd];
       for (unsigned int c = 0; c < dim; ++c)
       {
         double gtu = 0;
@@ -527,18 +539,18 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
           gtu += gu[a][c] * gi[a];
         const double eg = tau * eps * gtu, tg = tau * gi[c];
         double *Kr = row + c * n;
-        const double *Dc = D + c * n;
+        const double *Dc = continuity + c * n;
         for (unsigned int sj = 0; sj < n; ++sj)
-          Kr[sj] += Dc[sj] * Ni + eg * Nw[sj] + tg * dmL[sj];
+          Kr[sj] += Dc[sj] * Ni + eg * njw[sj] + tg * strong[sj];
       }
       double *Kp = row + dim * n;
       for (unsigned int sj = 0; sj < n; ++sj)
-        Kp[sj] += tcp * dot[sj];
+        Kp[sj] += tcp * gdot[sj];
       if (schur)
       {
-        double *Ks = &Ks_[si * n];
+        double *Ks = &cell_schur_[si * n];
         for (unsigned int sj = 0; sj < n; ++sj)
-          Ks[sj] += wschur * dot[sj];
+          Ks[sj] += wschur * gdot[sj];
       }
     }
   }
@@ -552,11 +564,11 @@ void VANSAssembler<dim>::scatter_slow(const unsigned int cell, const bool matrix
   const unsigned int nd = nd_;
   for (unsigned int I = 0; I < nd; ++I)
   {
-    cell_rhs_(perm_[I]) = R_[I];
+    cell_rhs_(perm_[I]) = cell_residual_[I];
     cell_dofs_[I] = dofs_[cell * nd + I];
     if (matrix)
       for (unsigned int J = 0; J < nd; ++J)
-        cell_matrix_(perm_[I], perm_[J]) = K_[I * nd + J];
+        cell_matrix_(perm_[I], perm_[J]) = cell_jacobian_[I * nd + J];
   }
   if (matrix)
     constraints_->distribute_local_to_global(cell_matrix_, cell_rhs_, cell_dofs_, *A,
@@ -588,12 +600,12 @@ void VANSAssembler<dim>::assemble(const Input &in, VectorType &residual,
     {
       const int *rp = &rhs_pos_[c * nd];
       for (unsigned int I = 0; I < nd; ++I)
-        rhs[rp[I]] += R_[I];
+        rhs[rp[I]] += cell_residual_[I];
       if (matrix)
       {
         const std::int32_t *pos = &csr_pos_[static_cast<std::size_t>(fast) * nd * nd];
         for (unsigned int k = 0; k < nd * nd; ++k)
-          values[pos[k]] += K_[k];
+          values[pos[k]] += cell_jacobian_[k];
       }
     }
     else
@@ -604,7 +616,7 @@ void VANSAssembler<dim>::assemble(const Input &in, VectorType &residual,
       {
         pressure_dofs_[si] = dofs_[c * nd + perm_[dim * n + si]];
         for (unsigned int sj = 0; sj < n; ++sj)
-          schur_matrix_(si, sj) = Ks_[si * n + sj];
+          schur_matrix_(si, sj) = cell_schur_[si * n + sj];
       }
       schur_constraints->distribute_local_to_global(schur_matrix_, pressure_dofs_, *schur);
     }

@@ -2,14 +2,14 @@
 // VANSAssembler: the residual and Jacobian of the stabilised Qk-Qk VANS equations
 // (doc/fluid.md, "Weak form"; thesis Eq. 2.84-2.88) over the locally owned cells.
 //
-// Performance by design (DEVELOPERS.md): the mesh does not move, so everything geometric
-// is computed once in reinit() and kept in contiguous arrays per cell: JxW, the real
-// gradients and Laplacians of the scalar shape functions (the FESystem is k scalar
-// FE_Q(k) copies, so one set serves every component, the void fraction and the
-// force), the quadrature points and the positions of each cell's unknowns in the ghosted
-// vectors, in the owned residual and in the CSR arrays of the Trilinos matrix. An
-// assembly is then a gather, a dense kernel on (component, shape) blocks and a scatter
-// with no FEValues, no map lookup and no allocation. Cells with a constrained or
+// Performance by design (doc/fluid.md, "Assembly"; doc/ARCHITECTURE.md): the mesh does not
+// move, so everything geometric is computed once in reinit() and kept in contiguous arrays
+// per cell: JxW, the real gradients and Laplacians of the scalar shape functions (the
+// FESystem is dim + 1 scalar FE_Q(k) copies, so one set serves every component, the void
+// fraction and the force), the quadrature points and the positions of each cell's unknowns
+// in the ghosted vectors, in the owned residual and in the CSR arrays of the Trilinos
+// matrix. An assembly is then a gather, a dense kernel on (component, shape) blocks and a
+// scatter with no FEValues, no map lookup and no allocation. Cells with a constrained or
 // off-rank unknown go through AffineConstraints::distribute_local_to_global.
 
 #include <deal.II/base/function.h>
@@ -100,14 +100,32 @@ private:
   std::vector<dealii::types::global_dof_index> dofs_; ///< [cell][FE local index]
   std::vector<unsigned int> perm_;                    ///< (c * n + s) -> FE local index
 
-  // Scratch of one cell (sized in reinit): nodal values and the local system in
-  // (component, shape) order.
-  std::vector<double> x_, x1_, x2_, e_, e1_, e2_, b_, f_, xs_;
-  std::vector<double> K_, R_, Ks_;
-  std::vector<double> t_diag_, t_lap_, t_uN_, t_D_, t_S_, t_W_, t_dot_, t_Nw_, t_dmL_;
-  std::vector<double> q_beta_;
-  std::vector<dealii::Vector<double>> q_source_;
-  std::vector<dealii::Point<dim>> q_points_;
+  // Scratch of one cell (sized in reinit), in (component, shape) order.
+  // Nodal values of the cell: u and p at the Newton iterate, u_n, u_{n-1}, eps at the
+  // three time levels, beta, the explicit force, the velocity of tau and gamma.
+  std::vector<double> node_solution_, node_old_velocity_, node_older_velocity_;
+  std::vector<double> node_eps_, node_eps_old_, node_eps_older_;
+  std::vector<double> node_beta_, node_force_, node_stabilization_velocity_;
+  // The local system: Jacobian [I][J], minus the residual [I], pressure operator S~.
+  std::vector<double> cell_jacobian_, cell_residual_, cell_schur_;
+  // Per quadrature point and shape function s (test i, trial j; doc/fluid.md, "Assembly"):
+  // Per quadrature point and shape function (test i, trial j; doc/fluid.md, "Assembly"),
+  // with reaction_j = eps (alpha_0 N_j + u . grad N_j) + b N_j (transient, convection by
+  // u and drag of the trial function in its own component):
+  std::vector<double> advected_shape_; ///< u . grad N_s
+  std::vector<double>
+      trial_galerkin_jxw_; ///< (reaction_j + [A] nu grad N_j . grad eps) JxW
+  std::vector<double> trial_strong_momentum_jxw_; ///< (reaction_j - c nu lap N_j) JxW
+  std::vector<double>
+      trial_continuity_jxw_;               ///< [c][j]: (eps dN_j/dx_c + N_j deps/dx_c) JxW
+  std::vector<double> shape_jxw_;          ///< N_j JxW
+  std::vector<double> shape_gradient_dot_; ///< grad N_i . grad N_j (for one test i)
+  std::vector<double> same_component_row_; ///< K[(a,i)][(a,j)] terms equal for all a
+  std::vector<double> convection_gradient_row_; ///< eps N_j (N_i + tau u . grad N_i) JxW
+  // Functions at the quadrature points of the cell.
+  std::vector<double> qp_beta_;
+  std::vector<dealii::Vector<double>> qp_source_;
+  std::vector<dealii::Point<dim>> qp_points_;
   dealii::FullMatrix<double> cell_matrix_, schur_matrix_;
   dealii::Vector<double> cell_rhs_;
   std::vector<dealii::types::global_dof_index> cell_dofs_, pressure_dofs_;
