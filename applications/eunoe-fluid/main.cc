@@ -5,14 +5,31 @@
 #include <eunoe/fluid/parameters/fluid_parameters.h>
 #include <eunoe/fluid/solver/fluid_dynamics_vans.h>
 
+#include <memory>
+
 namespace
 {
 template <int dim>
 void run(const eunoe::fluid::FluidParameters &parameters)
 {
-  eunoe::fluid::FluidDynamicsVANS<dim> solver(MPI_COMM_WORLD, parameters);
-  solver.setup();
-  solver.run();
+  // A failed solve is rethrown after the solver is gone: destroyed during the unwinding,
+  // its deal.II TimerOutput would print a warning about the uncaught exception instead
+  // of a clean end.
+  std::unique_ptr<eunoe::fluid::FluidSolverFailure> failure;
+  {
+    eunoe::fluid::FluidDynamicsVANS<dim> solver(MPI_COMM_WORLD, parameters);
+    solver.setup();
+    try
+    {
+      solver.run();
+    }
+    catch (const eunoe::fluid::FluidSolverFailure &e)
+    {
+      failure = std::make_unique<eunoe::fluid::FluidSolverFailure>(e);
+    }
+  }
+  if (failure)
+    throw *failure;
 }
 } // namespace
 

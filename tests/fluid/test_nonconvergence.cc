@@ -164,10 +164,13 @@ int main(int argc, char **argv)
     const bool good_case = status_ok && message_ok && unchanged && no_output;
     std::string line = r.output;
     const auto at = line.find("did not converge");
-    line = at == std::string::npos
-               ? "(no message)"
-               : line.substr(line.rfind('\n', at) + 1,
-                             line.find('\n', at) - line.rfind('\n', at));
+    if (at == std::string::npos)
+      line = "(no message)";
+    else
+    {
+      const std::size_t begin = line.rfind('\n', at) + 1; // npos + 1 = 0
+      line = line.substr(begin, line.find('\n', at) - begin);
+    }
     std::cout << f.name << ": exit " << r.status << " (need 1), message '" << line << "' "
               << (message_ok ? "complete" : "INCOMPLETE") << ", checkpoint "
               << (unchanged ? "unchanged" : "CHANGED") << ", step-3 output "

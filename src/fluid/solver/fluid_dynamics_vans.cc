@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace eunoe::fluid
 {
@@ -541,7 +542,9 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 }
 
 template <int dim>
-unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
+unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
+                                                  const unsigned int newton_iteration,
+                                                  const double newton_residual)
 {
   TimerOutput::Scope scope(*timer_, "linear solve");
   const auto &ls = prm_.linear_solver;
@@ -549,8 +552,9 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
       std::max(ls.relative_residual * system_rhs_.l2_norm(), ls.minimum_residual);
   SolverControl control(ls.max_iterations, tol, false, false);
   newton_update_ = 0;
-  // A GMRES that stops at max iters leaves its last iterate: Newton goes on with it.
-  const auto solve_or_warn = [&](const auto &solve)
+  // A GMRES that stops at max iters stops the run (issue 10, item 8): going on from an
+  // unconverged update hides the failure.
+  const auto solve_or_stop = [&](const auto &solve)
   {
     try
     {
@@ -558,8 +562,14 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
     }
     catch (const SolverControl::NoConvergence &e)
     {
-      pcout_ << "  warning: GMRES did not converge in " << e.last_step
-             << " iterations (residual " << e.last_residual << ")" << std::endl;
+      std::ostringstream m;
+      m << "GMRES did not converge at step " << step_ << ", t = " << time_
+        << ": linear residual " << e.last_residual << " after " << e.last_step
+        << " iterations (tolerance " << tol << ", linear solver/max iters "
+        << ls.max_iterations << "), in Newton iteration " << newton_iteration + 1
+        << " at residual " << newton_residual
+        << "; the run stops, the last checkpoint is left as it was";
+      throw FluidSolverFailure(m.str());
     }
   };
   // The ML parameters of the linear solver subsection; elliptic for the pressure operator
@@ -608,7 +618,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
     // application of the preconditioner at the end of each solve.
     SolverFGMRES<VectorType> solver(
         control, typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
-    solve_or_warn(
+    solve_or_stop(
         [&] {
           solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
         });
@@ -643,7 +653,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix)
     TrilinosWrappers::SolverGMRES solver(
         control,
         TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
-    solve_or_warn(
+    solve_or_stop(
         [&]
         { solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_); });
   }
@@ -678,7 +688,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
       assemble(true);
       matrix_valid_ = true;
     }
-    last_linear_ += solve_linear(need_matrix);
+    last_linear_ += solve_linear(need_matrix, it, r);
     have_matrix = false;
     owned = present_solution_;
     // Backtracking on the residual norm: full steps once in the basin of convergence.
@@ -701,12 +711,17 @@ unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
     need_matrix = !nl.inexact || !(r_new < nl.matrix_tolerance * r);
     r = r_new;
   }
-  if (r > nl.tolerance)
-    pcout_ << "  warning: Newton stopped at residual " << r << " (initial " << r0
-           << ", tolerance " << nl.tolerance << ") after " << it << " iterations"
-           << std::endl;
   last_residual_ = r;
   last_newton_ = it;
+  if (r > nl.tolerance)
+  {
+    std::ostringstream m;
+    m << "Newton did not converge at step " << step_ << ", t = " << time_ << ": residual "
+      << r << " after " << it << " iterations (initial " << r0 << ", tolerance "
+      << nl.tolerance << ", non-linear solver/max iterations " << nl.max_iterations
+      << "); the run stops, the last checkpoint is left as it was";
+    throw FluidSolverFailure(m.str());
+  }
   return it;
 }
 

@@ -38,11 +38,22 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 namespace eunoe::fluid
 {
+/// A time step whose Newton or GMRES iteration did not reach its tolerance: advance()
+/// throws it with the solver, step, time and residuals in what(). The run stops there
+/// (eunoe-fluid exits with status 1); the state is not written, so the last checkpoint
+/// stays the one to restart from.
+class FluidSolverFailure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
 template <int dim>
 class FluidDynamicsVANS
 {
@@ -69,7 +80,7 @@ public:
   /// The whole time loop (or the steady solve) with output, as eunoe-fluid runs it.
   void run();
   /// One time step from time() to time() + dt (or the steady solve). Returns the number
-  /// of Newton iterations.
+  /// of Newton iterations. Throws FluidSolverFailure when Newton or GMRES fails.
   unsigned int advance();
   /// Writes .pvtu/.pvd and the axial pressure table at the present time.
   void output_results();
@@ -133,7 +144,9 @@ private:
   /// inhomogeneities of nonzero_constraints_.
   bool inlet_values_changed(double t) const;
   void assemble(bool assemble_matrix);
-  unsigned int solve_linear(bool new_matrix);
+  /// @p newton_iteration and @p newton_residual only name the context of a failure.
+  unsigned int solve_linear(bool new_matrix, unsigned int newton_iteration,
+                            double newton_residual);
   unsigned int solve_nonlinear();
 
   MPI_Comm comm_;
