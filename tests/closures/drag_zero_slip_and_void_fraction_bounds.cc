@@ -54,7 +54,7 @@ int main()
     else
     {
       limit = 3.0 * pi * mu * d * std::pow(e, -2.65);
-      tol = 0.15 * std::pow(1e-3, 0.687) + 1e-9;
+      tol = 1.001 * 0.15 * std::pow(1e-3, 0.687);
     }
     const std::string at = std::string(l.law) + " eps=" + std::to_string(e);
     const double b0 = law->beta(e, 0.0, d, rho, mu);

@@ -31,11 +31,14 @@ inline double beetstra_normalised_drag(const double eps, const double re) noexce
 struct BeetstraDrag
 {
   static constexpr const char *name = "beetstra";
+  // F is finite at Re_p = 0 (its Re_p terms vanish), so Re_p is not floored here; eps is
+  // min(eps, 1) (sqrt(1 - eps) would be NaN above 1).
   static double beta(const double eps, const double slip, const double d,
-                     const double rho_f, const double mu) noexcept
+                     const double rho_f, const double mu)
   {
-    const double re = particle_reynolds(eps, slip, d, rho_f, mu);
-    return 3.0 * 3.14159265358979323846 * mu * d * eps * beetstra_normalised_drag(eps, re);
+    const double e = drag_void_fraction(eps, name);
+    const double re = particle_reynolds(e, slip, d, rho_f, mu);
+    return 3.0 * 3.14159265358979323846 * mu * d * e * beetstra_normalised_drag(e, re);
   }
 };
 } // namespace eunoe::closures

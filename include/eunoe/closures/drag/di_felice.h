@@ -21,9 +21,9 @@ struct DiFeliceDrag
 {
   static constexpr const char *name = "difelice";
   static double beta(const double eps, const double slip, const double d,
-                     const double rho_f, const double mu) noexcept
+                     const double rho_f, const double mu)
   {
-    return dalla_valle_voidage_beta(eps, slip, d, rho_f, mu,
+    return dalla_valle_voidage_beta(drag_void_fraction(eps, name), slip, d, rho_f, mu,
                                     [](double, double re) noexcept
                                     { return di_felice_exponent(re); });
   }

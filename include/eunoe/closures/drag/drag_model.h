@@ -7,7 +7,10 @@
 //   slip  |u - v|, the interstitial slip speed (m/s),
 //   d     particle diameter (m),
 //   rho_f fluid density (kg/m3), mu fluid dynamic viscosity (Pa s).
-// Re_p = eps rho_f d |u - v| / mu for every law (Eq. 6.23).
+// Re_p = eps rho_f d |u - v| / mu for every law (Eq. 6.23). Every law uses min(eps, 1)
+// and throws std::domain_error (naming the law and the value) for eps <= 0; at zero slip
+// beta is finite and continuous (Re_p floored where the law needs it;
+// particle_reynolds.h).
 //
 // Two ways to call a law:
 //  - inline, per particle: eunoe::closures::RongDrag::beta(eps, slip, d, rho_f, mu) (and
@@ -19,7 +22,8 @@
 //    of the particles of a cell (or of a rank) into arrays and calls compute_beta once.
 //
 // A new law is one struct with `static constexpr const char *name` and
-// `static double beta(eps, slip, d, rho_f, mu) noexcept`, plus one line in
+// `static double beta(eps, slip, d, rho_f, mu)` (eps through drag_void_fraction()), plus
+// one line in
 // src/closures/drag/drag_model_factory.cc.
 
 #include <deal.II/base/array_view.h>

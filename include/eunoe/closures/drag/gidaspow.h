@@ -8,6 +8,9 @@
 //   of 6.23).
 // One particle carries beta = beta_V V_p / (1 - eps) (there are (1-eps)/V_p particles per
 // unit volume); the factor (1 - eps) is cancelled by hand so that eps -> 1 is regular.
+// The Wen-Yu branch is written with rho_f |u - v| = Re_p mu / (eps d) and Re_p floored
+// (minimum_particle_reynolds), so that beta is continuous at zero slip, where it tends to
+// 3 pi mu d eps^-2.65 (Stokes' drag with the voidage function).
 
 #include <eunoe/closures/drag/particle_reynolds.h>
 
@@ -25,16 +28,16 @@ struct GidaspowDrag
 {
   static constexpr const char *name = "gidaspow";
   static double beta(const double eps, const double slip, const double d,
-                     const double rho_f, const double mu) noexcept
+                     const double rho_f, const double mu)
   {
+    const double e = drag_void_fraction(eps, name);
     const double vp = sphere_volume(d);
-    if (eps < 0.8)
-      return vp * (150.0 * (1.0 - eps) * mu / (eps * d * d) + 1.75 * rho_f * slip / d);
-    if (slip <= 0.0)
-      return 0.0;
-    const double re = particle_reynolds(eps, slip, d, rho_f, mu);
-    return vp * 0.75 * schiller_naumann_drag_coefficient(re) * eps * rho_f * slip / d *
-           std::pow(eps, -2.65);
+    if (e < 0.8)
+      return vp * (150.0 * (1.0 - e) * mu / (e * d * d) + 1.75 * rho_f * slip / d);
+    const double re_p = particle_reynolds(e, slip, d, rho_f, mu);
+    const double re = re_p > minimum_particle_reynolds ? re_p : minimum_particle_reynolds;
+    return vp * 0.75 * schiller_naumann_drag_coefficient(re) * re * mu / (d * d) *
+           std::pow(e, -2.65);
   }
 };
 } // namespace eunoe::closures
