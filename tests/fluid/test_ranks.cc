@@ -2,11 +2,13 @@
 // MPI_COMM_WORLD (2 ranks, distributed mesh, block-Jacobi ILU or AMG) and on
 // MPI_COMM_SELF (each rank alone), and the global diagnostics are compared: kinetic
 // energy, L2 error against the exact solution and the axial pressure profile.
-// Cases: a VANS model B manufactured solution (BDF2, AMG) and a Taylor-Green vortex
-// (periodic in both directions, ILU).
+// Cases: the VANS manufactured solution (BDF2) with model B (AMG) and with model A (the
+// default schur preconditioner), and a Taylor-Green vortex (periodic in both directions,
+// ILU).
+// Each diagnostic must equal its 1-rank value to the relative tolerance.
 // usage: test_fluid_ranks [relative tolerance, default 1e-7]. ctest runs it on 2 ranks
 // with 1e-7 (fluid_ranks) and on 3 and 4 ranks, oversubscribed, with 1e-10
-// (fluid_ranks_3, fluid_ranks_4; issue 9, section 4).
+// (fluid_ranks_3, fluid_ranks_4; issue 9, section 4; measured <= 6.8e-13).
 #include "manufactured_flow.h"
 #include "parse_case.h"
 
@@ -55,19 +57,25 @@ bool compare(const std::string &name, const FluidParameters &parameters,
 {
   const auto parallel = diagnostics(MPI_COMM_WORLD, parameters, flow);
   const auto serial = diagnostics(MPI_COMM_SELF, parameters, flow);
-  double scale = 0, diff = 0;
+  if (parallel.size() != serial.size())
+    return false;
+  double scale = 0, diff = 0, own = 0; // own: each diagnostic against itself
   for (unsigned int i = 0; i < serial.size(); ++i)
   {
     scale = std::max(scale, std::abs(serial[i]));
     diff = std::max(diff, std::abs(serial[i] - parallel[i]));
   }
-  const bool ok = parallel.size() == serial.size() && diff <= tolerance * scale;
+  for (unsigned int i = 0; i < serial.size(); ++i)
+    own = std::max(own, std::abs(serial[i] - parallel[i]) /
+                            std::max(std::abs(serial[i]), 1e-12 * scale));
+  const bool ok = own <= tolerance;
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::cout << name << ": kinetic energy " << serial[0] << " (1 rank) vs " << parallel[0]
               << " (" << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)
               << " ranks); max difference of " << serial.size() << " diagnostics " << diff
-              << " relative to " << scale << " (need <= " << tolerance
-              << " relative): " << (ok ? "PASS" : "FAIL") << std::endl;
+              << " (largest diagnostic " << scale << "), each diagnostic against itself "
+              << own << " (need <= " << tolerance << "): " << (ok ? "PASS" : "FAIL")
+              << std::endl;
   return ok;
 }
 } // namespace
@@ -80,9 +88,10 @@ int main(int argc, char **argv)
   const std::string solver_text = "subsection non-linear solver\n set tolerance = 1e-12\n"
                                   " set max iterations = 15\nend\n";
   bool ok = true;
+  for (const bool model_a : {false, true})
   {
     test::ManufacturedFlow flow;
-    flow.model_a = false;
+    flow.model_a = model_a;
     flow.transient = true;
     std::ostringstream t;
     t << "set dimension = 2\n"
@@ -93,16 +102,17 @@ int main(int argc, char **argv)
       << "subsection physical properties\n subsection fluid 0\n  set kinematic viscosity = "
          "0.1\n"
       << " end\nend\n"
-      << "subsection cfd-dem\n set vans model = modelB\n set grad div = true\nend\n"
+      << "subsection cfd-dem\n set vans model = " << (model_a ? "modelA" : "modelB")
+      << "\n set grad div = true\nend\n"
       << "subsection boundary conditions\n set number = 1\n subsection bc 0\n  set id = 0\n"
       << "  set type = function\n end\nend\n"
       << solver_text
-      << "subsection linear solver\n set preconditioner = amg\n set relative residual = "
-         "1e-11\n"
+      << "subsection linear solver\n set preconditioner = " << (model_a ? "schur" : "amg")
+      << "\n set relative residual = 1e-11\n"
       << " set minimum residual = 1e-15\nend\n"
       << "subsection post-processing\n set axial pressure stations = 8\nend\n";
-    ok = compare("VANS model B MMS (AMG)", test::parse_case(t.str(), "ranks_mms.prm"),
-                 &flow) &&
+    ok = compare(model_a ? "VANS model A MMS (schur)" : "VANS model B MMS (AMG)",
+                 test::parse_case(t.str(), "ranks_mms.prm"), &flow) &&
          ok;
   }
   {
