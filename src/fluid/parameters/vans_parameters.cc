@@ -7,7 +7,7 @@ void VANSParameters::declare_parameters(dealii::ParameterHandler &prm)
   using namespace dealii;
   prm.enter_subsection("cfd-dem");
   prm.declare_entry("vans model", "modelA", Patterns::Selection("modelA|modelB"),
-                    "modelA: -eps grad p + div(eps tau); modelB: -grad p + div tau");
+                    "modelA: -eps grad p + eps div tau; modelB: -grad p + div tau");
   prm.declare_entry("grad div", "false", Patterns::Bool(), "grad-div stabilisation");
   prm.declare_entry("void fraction time derivative", "true", Patterns::Bool(),
                     "keep d eps/dt in the continuity equation");

@@ -11,7 +11,7 @@ namespace eunoe::fluid
 {
 enum class VANSModel
 {
-  model_a, ///< -eps grad p + div(eps tau): pressure and stress shared with the solid
+  model_a, ///< -eps grad p + eps div tau: pressure and stress shared with the solid
   model_b  ///< -grad p + div tau: all fluid-particle forces in F_pf
 };
 
