@@ -49,6 +49,8 @@ public:
 
   // State and global diagnostics (collective where they reduce over ranks).
   const ParticleStorage &particles() const { return p; }
+  /// The coupling writes its columns (fluid force, torque, cell) between advance() calls.
+  ParticleStorage &coupling_particles() { return p; }
   double time() const { return step_number * prm.simulation_control.time_step; }
   unsigned long step() const { return step_number; }
   unsigned long n_global_particles() const;

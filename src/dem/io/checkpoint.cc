@@ -12,7 +12,7 @@ namespace eunoe::dem
 namespace
 {
 constexpr char magic[8] = {'E', 'U', 'N', 'O', 'E', 'D', 'E', 'M'};
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2; // 2: the coupling's per-particle columns
 
 template <class T>
 void put(std::string &s, const T &v)

@@ -12,6 +12,11 @@ void pack_particle(const ParticleStorage &p, const RecordTable &rt, unsigned int
       b.push_back((*a)[k][d]);
   b.push_back(p.radius[k]);
   b.push_back(p.mass[k]);
+  for (unsigned int d = 0; d < 3; ++d)
+    b.push_back(p.fluid_force[k][d]);
+  for (unsigned int d = 0; d < 3; ++d)
+    b.push_back(p.fluid_torque[k][d]);
+  b.push_back(p.fluid_cell[k]);
   b.push_back(rt.offset[k + 1] - rt.offset[k]);
   for (unsigned int r = rt.offset[k]; r < rt.offset[k + 1]; ++r)
   {
@@ -35,7 +40,10 @@ std::size_t unpack_particle(const double *q, ParticleStorage &p, RecordTable &rt
   p.mass[n] = q[18];
   p.inv_mass[n] = 1.0 / q[18];
   p.inv_inertia[n] = 1.0 / (0.4 * q[18] * q[17] * q[17]);
-  const auto nrec = static_cast<unsigned int>(q[19]);
+  p.fluid_force[n] = {q[19], q[20], q[21]};
+  p.fluid_torque[n] = {q[22], q[23], q[24]};
+  p.fluid_cell[n] = static_cast<std::int32_t>(q[25]);
+  const auto nrec = static_cast<unsigned int>(q[packed_fixed_size - 1]);
   const double *r = q + packed_fixed_size;
   for (unsigned int k = 0; k < nrec; ++k, r += 4)
     rt.rec.push_back({static_cast<std::int64_t>(r[0]), {r[1], r[2], r[3]}});

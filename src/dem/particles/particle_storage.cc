@@ -12,6 +12,9 @@ void ParticleStorage::resize(std::size_t n)
     a->resize(n);
   id.resize(n);
   type.resize(n);
+  fluid_force.resize(n);
+  fluid_torque.resize(n);
+  fluid_cell.resize(n, -1);
 }
 
 void ParticleStorage::push_back(std::int64_t pid, int ptype, const Vec3 &px, const Vec3 &pv,
@@ -30,6 +33,9 @@ void ParticleStorage::push_back(std::int64_t pid, int ptype, const Vec3 &px, con
   inv_inertia.push_back(1.0 / (0.4 * m * r * r)); // I = 2/5 m R^2 (MODELS.md)
   id.push_back(pid);
   type.push_back(ptype);
+  fluid_force.push_back(Vec3());
+  fluid_torque.push_back(Vec3());
+  fluid_cell.push_back(-1);
 }
 
 namespace
@@ -52,5 +58,8 @@ void ParticleStorage::permute(const std::vector<unsigned int> &perm)
     apply(*a, perm);
   apply(id, perm);
   apply(type, perm);
+  apply(fluid_force, perm);
+  apply(fluid_torque, perm);
+  apply(fluid_cell, perm);
 }
 } // namespace eunoe::dem

@@ -533,6 +533,9 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   system_rhs_ = 0;
   assembler_.assemble(in, system_rhs_, assemble_matrix ? &system_matrix_ : nullptr,
                       schur ? &schur_matrix_ : nullptr, &schur_constraints_);
+  if (point_terms_)
+    point_terms_(present_solution_, zero_constraints_, system_rhs_,
+                 assemble_matrix ? &system_matrix_ : nullptr);
   if (assemble_matrix)
     system_matrix_.compress(VectorOperation::add);
   if (schur)

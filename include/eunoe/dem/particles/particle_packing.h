@@ -1,7 +1,9 @@
 #pragma once
 // A particle with its contact records as a flat run of doubles: the unit of migration
 // between ranks and of the checkpoint file. Layout: id, type, x, v, omega, force, torque,
-// radius, mass, number of records, then (partner, overlap x, y, z) per record.
+// radius, mass, fluid force, fluid torque, fluid cell (the coupling's columns), number
+// of records (always the last fixed entry: the checkpoint reader skips by it), then
+// (partner, overlap x, y, z) per record.
 
 #include <eunoe/dem/contact/contact_lists.h>
 
@@ -9,7 +11,7 @@
 
 namespace eunoe::dem
 {
-constexpr unsigned int packed_fixed_size = 20;
+constexpr unsigned int packed_fixed_size = 27;
 
 void pack_particle(const ParticleStorage &p, const RecordTable &records, unsigned int k,
                    std::vector<double> &out);

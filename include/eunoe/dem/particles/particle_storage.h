@@ -27,6 +27,12 @@ struct ParticleStorage
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> type;
+  /// The CFD-DEM coupling's columns (zero / -1 in a DEM-only run), permuted, migrated
+  /// and checkpointed with the particle: the fluid force and torque, held over the DEM
+  /// steps of one fluid step, and the particle's cell in the fluid mesh (its global
+  /// active cell index, the start of the next locate; -1: unknown).
+  std::vector<Vec3> fluid_force, fluid_torque;
+  std::vector<std::int32_t> fluid_cell;
   unsigned int n_owned = 0;
 
   std::size_t size() const { return x.size(); }

@@ -36,6 +36,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <utility>
@@ -85,6 +86,14 @@ public:
   void set_void_fraction(const VectorType &eps, bool initial = false);
   /// F_pf / V = beta u - force (per unit volume, dynamic units); beta may be null (0).
   void set_particle_fluid_force(const VectorType &force, const VectorType *beta);
+  /// The CFD-DEM coupling's particle point terms (doc/coupling.md): called by every
+  /// assembly after the cells, with the ghosted Newton iterate; it adds minus its
+  /// residual into @p rhs and, when @p matrix is non-null, its Jacobian, through
+  /// @p constraints. Empty (the default): none.
+  using PointTermAssembler = std::function<void(
+      const VectorType &solution, const dealii::AffineConstraints<double> &constraints,
+      VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix)>;
+  void set_point_term_assembler(PointTermAssembler f) { point_terms_ = std::move(f); }
   /// Velocity, pressure gradient (Pa/m) and vorticity at @p unit_points of a locally
   /// owned @p cell (of the triangulation). In 2D the vorticity is (0, 0)-padded: its
   /// scalar value is in component 0. It builds an FEValues for the given points: call it
@@ -171,6 +180,7 @@ private:
   bool eps_external_ = false; // eps comes from set_void_fraction(), not the function
   bool matrix_valid_ = false;
   bool have_force_ = false, have_beta_ = false;
+  PointTermAssembler point_terms_; // the coupling's, see set_point_term_assembler()
 
   std::shared_ptr<dealii::Function<dim>> source_, eps_function_, beta_function_,
       initial_function_;

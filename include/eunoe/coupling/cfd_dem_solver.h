@@ -1,0 +1,123 @@
+#pragma once
+// eunoe-fluid-particles: the unresolved CFD-DEM coupling (thesis 6.3; doc/coupling.md).
+// It drives the DEM (DEMSolver) and the VANS solver (FluidDynamicsVANS) step by step;
+// one fluid step t_n -> t_n+1:
+//   1. locate the particles in the fluid mesh (cell kept per particle, walk);
+//   2. void fraction: PCM per cell, smoothed L2 projection (Eq. 6.40), to the fluid;
+//   3. fluid at the particles (u_n, grad p_n, curl u_n, eps_n+1): beta_p and the
+//      explicit forces; the point terms to the cells' owners;
+//   4. fluid solve with the point terms (drag semi-implicit);
+//   5. the particles' fluid force (drag from u_n+1 with the same beta_p) held for the
+//      `coupling frequency` DEM steps that follow.
+// Every rank is both a DEM rank (slabs) and a fluid rank (p4est cells).
+
+#include <eunoe/closures/drag/drag_model.h>
+#include <eunoe/coupling/exchange/point_exchange.h>
+#include <eunoe/coupling/exchange/replicated_vector.h>
+#include <eunoe/coupling/locate/fluid_cell_table.h>
+#include <eunoe/coupling/parameters/coupling_parameters.h>
+#include <eunoe/coupling/void_fraction/void_fraction_projection.h>
+#include <eunoe/dem/dem_solver.h>
+#include <eunoe/fluid/parameters/fluid_parameters.h>
+#include <eunoe/fluid/solver/fluid_dynamics_vans.h>
+
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace eunoe::coupling
+{
+/// Wall time (s) of the parts of the fluid steps so far (summed over steps; rank 0).
+struct CouplingTimes
+{
+  double dem = 0, locate = 0, void_fraction = 0, exchange = 0, fluid = 0, forces = 0;
+};
+
+/// Momentum balance of the last fluid step (N): the total exchange force the fluid
+/// received and the total the particles received (drag + lift, + pressure and shear in
+/// model B), which Newton's third law makes equal.
+struct MomentumBalance
+{
+  dealii::Tensor<1, 3> on_fluid, on_particles;
+};
+
+class CFDDEMSolver
+{
+  using Point3 = dealii::Point<3>;
+
+public:
+  explicit CFDDEMSolver(MPI_Comm comm);
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  /// Parses every section and checks what patterns cannot; InputError on bad input.
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+
+  /// Whole run: setup(), fluid steps to 'time end', output, progress line.
+  void run();
+  /// Fluid set-up, cell table, void-fraction operator, DEM set-up (insertion or DEM
+  /// checkpoint), first locate and void fraction.
+  void setup();
+  /// One fluid step with its `coupling frequency` DEM steps.
+  void step();
+
+  // State and diagnostics (collective where they reduce).
+  double time() const { return fluid->time(); }
+  const dem::DEMSolver &dem_solver() const { return *dem; }
+  const fluid::FluidDynamicsVANS<3> &fluid_solver() const { return *fluid; }
+  const FluidCellTable &cell_table() const { return table; }
+  const VoidFractionProjection &projection() const { return void_fraction; }
+  const MomentumBalance &momentum_balance() const { return balance; }
+  const CouplingTimes &times() const { return timing; }
+  const CouplingParameters &parameters() const { return prm; }
+  /// Particles' volume sum_p V_p (m^3).
+  double particle_volume() const;
+  /// Mean velocity of the particles (m/s) and mean void fraction at the particles.
+  dealii::Tensor<1, 3> mean_particle_velocity() const;
+  double mean_particle_void_fraction() const;
+  /// Mean over the particles of the slip speed |u_n+1(x_p) - v_p| of the last drag (m/s).
+  double mean_slip() const;
+  /// Largest distance (m) of a particle centre outside its (clamped) cell.
+  double max_outside_distance() const { return max_outside; }
+
+private:
+  MPI_Comm comm;
+  unsigned int rank = 0, n_ranks = 1;
+  std::string file;
+  CouplingParameters prm;
+  fluid::FluidParameters fluid_prm;
+  dem::DEMParameters dem_prm;
+  std::unique_ptr<fluid::FluidDynamicsVANS<3>> fluid;
+  std::unique_ptr<dem::DEMSolver> dem;
+  std::unique_ptr<closures::DragModel> drag;
+  FluidCellTable table;
+  VoidFractionProjection void_fraction;
+  PointExchange exchange;
+  ReplicatedVector solution, eps_all;
+  fluid::FluidDynamicsVANS<3>::VectorType eps;
+  std::vector<double> solid; ///< [table cell] sum of V_p
+  double rho_f = 1000, mu = 1e-3;
+  dealii::Tensor<1, 3> gravity;
+  bool model_b = false;
+  MomentumBalance balance;
+  CouplingTimes timing;
+  double max_outside = 0;
+
+  // Per owned particle, valid within one fluid step (the DEM does not reorder the
+  // particles between the exchange and the drag).
+  std::vector<Point3> units;                    ///< [p] unit point in its cell
+  std::vector<double> shape_N;                  ///< [p][8]
+  std::vector<double> beta, eps_p, slip, diam;  ///< [p]
+  std::vector<double> slip_after;               ///< [p] |u_n+1 - v| of the drag
+  std::vector<dealii::Tensor<1, 3>> v_used;     ///< [p] particle velocity of the exchange
+  std::vector<dealii::Tensor<1, 3>> u_used;     ///< [p] fluid velocity of the exchange
+  std::vector<dealii::Tensor<1, 3>> f_explicit; ///< [p] to the fluid (lift; B: + p, shear)
+  std::vector<dealii::Tensor<1, 3>> f_other;    ///< [p] not to the fluid (buoyancy; A: p)
+
+  void locate_particles(bool first);
+  void compute_void_fraction(bool initial);
+  void evaluate_and_send();
+  void set_particle_forces();
+};
+} // namespace eunoe::coupling

@@ -1,0 +1,65 @@
+#pragma once
+// The particles' momentum exchange as point terms of the fluid's weak form
+// (doc/coupling.md, "Momentum exchange"). Particle p in cell K at x_p, with the Q1 shape
+// values N_i(x_p), its drag coefficient beta_p and g_p = beta_p v_p - F_p^explicit:
+//   residual of velocity test function i, component a:  sum_p N_i(x_p) [beta_p u_a(x_p)
+//                                                        - g_p,a] / rho_f,
+//   Jacobian (i a, j a):                                 sum_p beta_p N_i N_j / rho_f.
+// By the partition of unity (sum_i N_i = 1) the fluid's total exchange force equals
+// sum_p [beta_p (u(x_p) - v_p) + F_p^explicit], the force the particles receive: Newton's
+// third law holds exactly, not only as the mesh is refined.
+//
+// The DEM rank of each particle sends (cell, N_i(x_p), beta_p, g_p) to the fluid rank
+// that owns the cell (one some_to_some per coupling step); the owner sums them into
+// per-cell 8x8 matrices B_K = sum_p beta_p N N^T and 8x3 right sides G_K = sum_p N g_p^T,
+// which every Newton assembly then applies: no per-particle work in the fluid solve.
+
+#include <eunoe/coupling/locate/fluid_cell_table.h>
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <mpi.h>
+
+#include <map>
+#include <vector>
+
+namespace eunoe::coupling
+{
+class PointExchange
+{
+public:
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+  void reinit(const FluidCellTable &table, double fluid_density, MPI_Comm comm);
+
+  /// Starts a coupling step: forgets the previous particles.
+  void clear();
+  /// Adds one particle of this rank in table cell @p cell.
+  void add(int cell, const double N[8], double beta, const dealii::Tensor<1, 3> &g);
+  /// Sends the particles to their cells' owners and builds B_K, G_K. Collective.
+  void communicate();
+
+  /// The fluid's point-term assembler (FluidDynamicsVANS::set_point_term_assembler).
+  void assemble(const VectorType &solution, const dealii::AffineConstraints<double> &c,
+                VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix) const;
+  /// The total exchange force on the fluid (N), sum_K sum_i (B_K u - G_K)_i, from the
+  /// fluid's own (ghosted) solution on the owners. Collective.
+  dealii::Tensor<1, 3> total_force_on_fluid(const VectorType &solution) const;
+
+private:
+  static constexpr unsigned int record_size = 1 + 8 + 1 + 3;
+  MPI_Comm comm_ = MPI_COMM_WORLD;
+  unsigned int rank_ = 0;
+  const FluidCellTable *table_ = nullptr;
+  double inverse_density_ = 1;
+  std::vector<std::vector<double>> outgoing_; ///< [destination rank] records
+  // Owned cells with particles: table index, B (64), G (8 x 3, vertex-major).
+  std::vector<int> cells_;
+  std::vector<double> B_, G_;
+  std::vector<int> slot_; ///< [table cell] -> position in cells_, -1 none
+  void accumulate(const double *record);
+};
+} // namespace eunoe::coupling

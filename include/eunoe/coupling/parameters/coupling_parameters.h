@@ -1,0 +1,66 @@
+#pragma once
+// The coupling's own keys (Lethe's names; thesis Appendix B.2) in the two sections it
+// shares with the fluid solver, which declares `void fraction/mode` and `cfd-dem/{vans
+// model, grad div, void fraction time derivative}` (fluid/parameters/*.h):
+//
+//   subsection void fraction
+//     mode = pcm                        (the only particle mode built)
+//     read dem, dem file name           start from the DEM checkpoint
+//                                       <output path><dem file name>.checkpoint
+//     l2 smoothing factor (m^2) = L^2   Lethe 2023 (thesis Eq. 6.40)
+//     l2 smoothing length (m)   = L     today's Lethe; a file may set one of the two
+//     bound void fraction, l2 lower bound, l2 upper bound
+//   end
+//   subsection cfd-dem
+//     drag model, buoyancy force, shear force, pressure force, saffman lift force,
+//     coupling frequency (DEM steps per fluid step), drag coupling = semi_implicit |
+//     explicit
+//   end
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace eunoe::coupling
+{
+struct VoidFractionCouplingParameters
+{
+  std::string mode = "pcm";
+  bool read_dem = false;
+  std::string dem_file_name = "dem";
+  /// L^2 (m^2) of the smoothed L2 projection, from either key.
+  double smoothing_factor = 0;
+  bool bound_void_fraction = false;
+  double lower_bound = 0.36, upper_bound = 1.0;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+};
+
+enum class DragCoupling
+{
+  semi_implicit, ///< beta_p multiplies the unknown u (Lethe's default)
+  explicit_drag  ///< beta_p (u_n - v_p) on the right-hand side
+};
+
+struct CFDDEMParameters
+{
+  std::string drag_model = "rong";
+  bool buoyancy_force = true, shear_force = true, pressure_force = true;
+  bool saffman_lift_force = false;
+  unsigned int coupling_frequency = 100;
+  DragCoupling drag_coupling = DragCoupling::semi_implicit;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+};
+
+struct CouplingParameters
+{
+  VoidFractionCouplingParameters void_fraction;
+  CFDDEMParameters cfd_dem;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);
+};
+} // namespace eunoe::coupling

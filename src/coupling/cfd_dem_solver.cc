@@ -1,0 +1,417 @@
+#include <eunoe/closures/drag/particle_reynolds.h>
+#include <eunoe/closures/lift/saffman_mei.h>
+#include <eunoe/core/input_error.h>
+#include <eunoe/coupling/cfd_dem_solver.h>
+#include <eunoe/coupling/forces/fluid_at_particle.h>
+#include <eunoe/dem/io/checkpoint.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace eunoe::coupling
+{
+using dealii::Point;
+using dealii::Tensor;
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double seconds_since(const Clock::time_point &t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+inline Tensor<1, 3> to_tensor(const dem::Vec3 &v)
+{
+  Tensor<1, 3> t;
+  t[0] = v.x;
+  t[1] = v.y;
+  t[2] = v.z;
+  return t;
+}
+inline dem::Vec3 to_vec3(const Tensor<1, 3> &t)
+{
+  return {t[0], t[1], t[2]};
+}
+} // namespace
+
+CFDDEMSolver::CFDDEMSolver(MPI_Comm c) : comm(c)
+{
+  rank = dealii::Utilities::MPI::this_mpi_process(comm);
+  n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+}
+
+void CFDDEMSolver::declare_parameters(dealii::ParameterHandler &h)
+{
+  // The DEM's and the fluid's sections as their programs read them; the sections both
+  // read (dimension, simulation control, restart, timer, mesh) are declared twice with
+  // the same keys. Then the coupling's own keys of void fraction and cfd-dem.
+  dem::DEMSolver::declare_parameters(h);
+  fluid::FluidParameters::declare_parameters(h);
+  CouplingParameters::declare_parameters(h);
+}
+
+void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::string &f)
+{
+  file = f;
+  dem_prm.parse_parameters(h, f);
+  fluid_prm.parse_parameters(h, f);
+  prm.parse_parameters(h, f);
+  if (fluid_prm.dimension != 3)
+    core::throw_input_error(f, "dimension", "the CFD-DEM coupling is three-dimensional",
+                            "3");
+  const auto &fem = fluid_prm.fem;
+  // The particles see the field the fluid solved for: Q1 elements on the trilinear map
+  // of the cells' vertices. Other degrees would need other shape functions here.
+  if (fem.velocity_order != 1 || fem.pressure_order != 1)
+    core::throw_input_error(f, "FEM/velocity order",
+                            "the coupling is built for Q1-Q1 elements only", "1");
+  if (fem.effective_mapping_order() != 1)
+    core::throw_input_error(f, "FEM/mapping order",
+                            "the coupling evaluates the fluid on the trilinear (Q1) cells",
+                            "0 or 1");
+  for (unsigned int i = 0; i < fluid_prm.boundary_conditions.conditions.size(); ++i)
+    if (fluid_prm.boundary_conditions.conditions[i].type == fluid::BoundaryType::periodic)
+      core::throw_input_error(f, "boundary conditions/bc " + std::to_string(i) + "/type",
+                              "periodic boundaries are not built in the coupling",
+                              "noslip, slip, function, outlet, none");
+  if (fluid_prm.simulation_control.method == "steady")
+    core::throw_input_error(f, "simulation control/method", "the coupling is transient",
+                            "bdf1 | bdf2");
+  if (fluid_prm.restart.restart || fluid_prm.restart.checkpoint)
+    core::throw_input_error(f, "restart/checkpoint",
+                            "checkpoints of the coupled run are not built yet",
+                            "false (restart/restart and restart/checkpoint)");
+  const auto &sc = fluid_prm.simulation_control;
+  if (prm.void_fraction.read_dem)
+  {
+    const std::string ck =
+        dem::checkpoint_file_name(sc.output_path, prm.void_fraction.dem_file_name);
+    if (!std::filesystem::exists(ck))
+      core::throw_input_error(f, "void fraction/dem file name",
+                              "no DEM checkpoint '" + ck + "'",
+                              "the prefix of a checkpoint written by eunoe-particles in "
+                              "the output path");
+  }
+  // The DEM runs coupling-frequency steps per fluid step; its output follows the
+  // fluid's; its log is the coupling's progress line; it starts from the checkpoint.
+  const unsigned int cf = prm.cfd_dem.coupling_frequency;
+  dem_prm.simulation_control.time_step = sc.time_step / cf;
+  dem_prm.simulation_control.output_frequency = sc.output_frequency * cf;
+  dem_prm.simulation_control.log_frequency = std::numeric_limits<unsigned int>::max();
+  dem_prm.restart.restart = prm.void_fraction.read_dem;
+  dem_prm.restart.filename = prm.void_fraction.dem_file_name;
+  dem_prm.restart.checkpoint = false;
+  rho_f = fluid_prm.physical_properties.density;
+  mu = fluid_prm.physical_properties.kinematic_viscosity * rho_f;
+  for (unsigned int d = 0; d < 3; ++d)
+    gravity[d] = dem_prm.physical_properties.gravity[d];
+  model_b = fluid_prm.vans.model == fluid::VANSModel::model_b;
+  drag = closures::create_drag_model(prm.cfd_dem.drag_model, f);
+}
+
+void CFDDEMSolver::setup()
+{
+  fluid = std::make_unique<fluid::FluidDynamicsVANS<3>>(comm, fluid_prm);
+  fluid->setup();
+  table.build(fluid->dof_handler(), fluid->void_fraction_dof_handler(), comm);
+  void_fraction.setup(fluid->void_fraction_dof_handler(), table,
+                      prm.void_fraction.smoothing_factor, comm);
+  solution.reinit(fluid->dof_handler().locally_owned_dofs(), comm);
+  eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
+  exchange.reinit(table, rho_f, comm);
+  solid.assign(table.n_cells(), 0.0);
+  fluid->set_point_term_assembler(
+      [this](const auto &u, const auto &constraints, auto &rhs, auto *matrix)
+      { exchange.assemble(u, constraints, rhs, matrix); });
+
+  dem = std::make_unique<dem::DEMSolver>(comm);
+  dem->set_parameters(dem_prm);
+  // The fluid force of the last fluid step, held constant over its DEM steps.
+  dem->set_external_forces(
+      [](dem::ParticleStorage &p, double)
+      {
+        for (unsigned int k = 0; k < p.n_owned; ++k)
+        {
+          p.force[k] += p.fluid_force[k];
+          p.torque[k] += p.fluid_torque[k];
+        }
+      });
+  dem->setup();
+  // A checkpoint of another mesh: the DEM drops the particles outside this one.
+  if (dem->lost_particles() > 0)
+    core::throw_input_error(
+        file, prm.void_fraction.read_dem ? "void fraction/dem file name" : "insertion info",
+        std::to_string(dem->lost_particles()) + " particle(s) lie outside the mesh",
+        "particles inside the mesh of subsection mesh (a checkpoint of the same mesh)");
+  locate_particles(true);
+  compute_void_fraction(true);
+  solution.update(fluid->solution());
+  if (fluid_prm.simulation_control.output_frequency > 0)
+    fluid->output_results();
+}
+
+void CFDDEMSolver::locate_particles(const bool first)
+{
+  auto &p = dem->coupling_particles();
+  const unsigned int n = p.n_owned;
+  units.resize(n);
+  double worst = 0;
+  int lost = 0;
+  for (unsigned int k = 0; k < n; ++k)
+  {
+    const Point<3> x(p.x[k].x, p.x[k].y, p.x[k].z);
+    const CellLocation loc = table.locate(x, p.fluid_cell[k]);
+    if (loc.cell < 0)
+    {
+      ++lost;
+      continue;
+    }
+    p.fluid_cell[k] = loc.cell;
+    units[k] = loc.unit;
+    worst = std::max(worst, loc.outside);
+  }
+  max_outside = dealii::Utilities::MPI::max(worst, comm);
+  lost = dealii::Utilities::MPI::sum(lost, comm);
+  // Half a cell outside the Q1 boundary is beyond the gap between the polygonal cells
+  // and the true wall: the particle is not in the fluid's domain.
+  if (lost > 0 || max_outside > 0.5 * table.min_cell_size())
+  {
+    const std::string what = std::to_string(lost) + " particle(s) outside every cell, " +
+                             "largest distance outside the mesh " +
+                             std::to_string(max_outside) + " m";
+    if (first)
+      core::throw_input_error(file,
+                              prm.void_fraction.read_dem ? "void fraction/dem file name"
+                                                         : "insertion info",
+                              "particles outside the fluid mesh: " + what,
+                              "particles inside the mesh of subsection mesh");
+    throw std::runtime_error("at t = " + std::to_string(time()) + " s: " + what);
+  }
+}
+
+void CFDDEMSolver::compute_void_fraction(const bool initial)
+{
+  const auto &p = dem->particles();
+  std::fill(solid.begin(), solid.end(), 0.0);
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    solid[p.fluid_cell[k]] += 4.0 / 3.0 * M_PI * p.radius[k] * p.radius[k] * p.radius[k];
+  MPI_Allreduce(MPI_IN_PLACE, solid.data(), static_cast<int>(solid.size()), MPI_DOUBLE,
+                MPI_SUM, comm);
+  void_fraction.project(solid, eps);
+  if (prm.void_fraction.bound_void_fraction)
+  {
+    const double before = void_fraction.solid_volume(eps);
+    for (const auto i : fluid->void_fraction_dof_handler().locally_owned_dofs())
+      eps[i] = std::clamp(static_cast<double>(eps[i]), prm.void_fraction.lower_bound,
+                          prm.void_fraction.upper_bound);
+    eps.compress(dealii::VectorOperation::insert);
+    const double after = void_fraction.solid_volume(eps);
+    if (rank == 0 && std::abs(after - before) > 0)
+      std::cout << "  bound void fraction: solid volume changed by " << after - before
+                << " m^3 (" << 100 * (after - before) / std::max(before, 1e-300) << " %)\n";
+  }
+  fluid->set_void_fraction(eps, initial);
+  eps_all.update(eps);
+}
+
+void CFDDEMSolver::evaluate_and_send()
+{
+  const auto &p = dem->particles();
+  const unsigned int n = p.n_owned;
+  shape_N.resize(8 * n);
+  beta.resize(n);
+  eps_p.resize(n);
+  slip.resize(n);
+  diam.resize(n);
+  v_used.resize(n);
+  u_used.resize(n);
+  f_explicit.resize(n);
+  f_other.resize(n);
+  const auto &c = prm.cfd_dem;
+  for (unsigned int k = 0; k < n; ++k)
+  {
+    const int cell = p.fluid_cell[k];
+    double *N = &shape_N[8 * k];
+    Tensor<1, 3> dN[8];
+    table.shape(cell, units[k], N, dN);
+    const FluidAtParticle f =
+        fluid_at_particle(table, cell, N, dN, solution, eps_all, rho_f);
+    const double d = 2 * p.radius[k];
+    const double V = closures::sphere_volume(d);
+    v_used[k] = to_tensor(p.v[k]);
+    u_used[k] = f.u;
+    const Tensor<1, 3> s = f.u - v_used[k];
+    // The laws take eps in (0, 1] (Lethe: min(eps, 1)); the projection may overshoot 1
+    // slightly near the bed's edge.
+    eps_p[k] = std::min(f.eps, 1.0);
+    slip[k] = s.norm();
+    diam[k] = d;
+    Tensor<1, 3> lift, pressure, shear, buoyancy;
+    if (c.saffman_lift_force)
+      lift = closures::saffman_mei_force(s, f.vorticity, eps_p[k], d, rho_f, mu);
+    if (c.pressure_force)
+      pressure = -V * f.grad_p;
+    // Shear force V_p div tau with tau = mu grad u: inside a Q1 cell on the trilinear
+    // map lap u is zero on affine cells and a mesh artefact otherwise, so it is taken
+    // as zero (doc/coupling.md); the key is accepted.
+    (void)shear;
+    if (c.buoyancy_force)
+      buoyancy = -V * rho_f * gravity;
+    // Model A: F_pf = drag + lift (pressure and stress are in -eps grad p + div(eps tau));
+    // model B: every fluid-particle force but buoyancy (the pressure is hydrostatic-free).
+    f_explicit[k] = lift + (model_b ? pressure + shear : Tensor<1, 3>());
+    f_other[k] = buoyancy + (model_b ? Tensor<1, 3>() : pressure + shear);
+  }
+  drag->compute_beta(dealii::make_array_view(std::as_const(eps_p)),
+                     dealii::make_array_view(std::as_const(slip)),
+                     dealii::make_array_view(std::as_const(diam)), rho_f, mu,
+                     dealii::make_array_view(beta));
+  const bool semi = c.drag_coupling == DragCoupling::semi_implicit;
+  exchange.clear();
+  for (unsigned int k = 0; k < n; ++k)
+  {
+    // g_p = beta v_p - F_explicit (semi-implicit); explicit: -(beta (u_n - v_p) + F).
+    const Tensor<1, 3> g = semi ? beta[k] * v_used[k] - f_explicit[k]
+                                : -(beta[k] * (u_used[k] - v_used[k]) + f_explicit[k]);
+    exchange.add(p.fluid_cell[k], &shape_N[8 * k], semi ? beta[k] : 0.0, g);
+  }
+  exchange.communicate();
+}
+
+void CFDDEMSolver::set_particle_forces()
+{
+  auto &p = dem->coupling_particles();
+  const unsigned int n = p.n_owned;
+  const bool semi = prm.cfd_dem.drag_coupling == DragCoupling::semi_implicit;
+  Tensor<1, 3> to_fluid;
+  slip_after.resize(n);
+  for (unsigned int k = 0; k < n; ++k)
+  {
+    const int cell = p.fluid_cell[k];
+    const double *N = &shape_N[8 * k];
+    Tensor<1, 3> u;
+    if (semi)
+      for (unsigned int v = 0; v < 8; ++v)
+        for (unsigned int a = 0; a < 3; ++a)
+          u[a] += N[v] * solution[table.system_dof(cell, a, v)];
+    else
+      u = u_used[k];
+    slip_after[k] = (u - v_used[k]).norm();
+    const Tensor<1, 3> exchanged = beta[k] * (u - v_used[k]) + f_explicit[k];
+    to_fluid += exchanged;
+    p.fluid_force[k] = to_vec3(exchanged + f_other[k]);
+  }
+  for (unsigned int d = 0; d < 3; ++d)
+    to_fluid[d] = dealii::Utilities::MPI::sum(to_fluid[d], comm);
+  balance.on_particles = to_fluid;
+  balance.on_fluid = exchange.total_force_on_fluid(fluid->solution());
+}
+
+void CFDDEMSolver::step()
+{
+  auto t = Clock::now();
+  locate_particles(false);
+  timing.locate += seconds_since(t);
+  t = Clock::now();
+  compute_void_fraction(false);
+  timing.void_fraction += seconds_since(t);
+  t = Clock::now();
+  evaluate_and_send();
+  timing.forces += seconds_since(t);
+  t = Clock::now();
+  fluid->advance();
+  timing.fluid += seconds_since(t);
+  t = Clock::now();
+  solution.update(fluid->solution());
+  timing.exchange += seconds_since(t);
+  t = Clock::now();
+  set_particle_forces();
+  timing.forces += seconds_since(t);
+  t = Clock::now();
+  dem->advance(prm.cfd_dem.coupling_frequency);
+  timing.dem += seconds_since(t);
+}
+
+void CFDDEMSolver::run()
+{
+  setup();
+  const auto &sc = fluid_prm.simulation_control;
+  const double dt = sc.time_step;
+  const auto start = Clock::now();
+  const double t0 = time();
+  unsigned int steps = 0;
+  while (time() < sc.time_end - 1e-9 * dt)
+  {
+    step();
+    ++steps;
+    if (sc.output_frequency > 0 && fluid->step_number() % sc.output_frequency == 0)
+      fluid->output_results();
+    const double wall = seconds_since(start);
+    const double simulated = time() - t0;
+    const unsigned long n = dem->n_global_particles();
+    if (rank == 0)
+    {
+      std::ostringstream os;
+      os << "t = " << std::setprecision(6) << time() << " s  step " << fluid->step_number()
+         << "  particles " << n << "  Newton " << fluid->last_newton_iterations() << "  "
+         << std::setprecision(4) << wall * n_ranks / simulated
+         << " core-s per simulated s  ETA " << std::setprecision(3)
+         << (sc.time_end - time()) / simulated * wall << " s";
+      std::cout << os.str() << std::endl;
+    }
+  }
+  if (rank == 0)
+  {
+    const double s = std::max(1u, steps);
+    std::cout << "Time per fluid step (s, rank 0): DEM " << timing.dem / s << ", locate "
+              << timing.locate / s << ", void fraction " << timing.void_fraction / s
+              << ", exchange " << timing.exchange / s << ", fluid " << timing.fluid / s
+              << ", forces " << timing.forces / s << std::endl;
+  }
+}
+
+double CFDDEMSolver::particle_volume() const
+{
+  const auto &p = dem->particles();
+  double v = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    v += 4.0 / 3.0 * M_PI * p.radius[k] * p.radius[k] * p.radius[k];
+  return dealii::Utilities::MPI::sum(v, comm);
+}
+
+Tensor<1, 3> CFDDEMSolver::mean_particle_velocity() const
+{
+  const auto &p = dem->particles();
+  Tensor<1, 3> v;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    v += to_tensor(p.v[k]);
+  const double n = dem->n_global_particles();
+  for (unsigned int d = 0; d < 3; ++d)
+    v[d] = dealii::Utilities::MPI::sum(v[d], comm) / n;
+  return v;
+}
+
+double CFDDEMSolver::mean_slip() const
+{
+  double s = 0;
+  for (const double v : slip_after)
+    s += v;
+  return dealii::Utilities::MPI::sum(s, comm) / dem->n_global_particles();
+}
+
+double CFDDEMSolver::mean_particle_void_fraction() const
+{
+  double s = 0;
+  for (std::size_t k = 0; k < eps_p.size(); ++k)
+    s += eps_p[k];
+  return dealii::Utilities::MPI::sum(s, comm) / dem->n_global_particles();
+}
+} // namespace eunoe::coupling

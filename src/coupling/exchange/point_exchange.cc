@@ -1,0 +1,151 @@
+#include <eunoe/coupling/exchange/point_exchange.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+namespace eunoe::coupling
+{
+using namespace dealii;
+
+void PointExchange::reinit(const FluidCellTable &table, const double rho_f, MPI_Comm comm)
+{
+  table_ = &table;
+  comm_ = comm;
+  rank_ = Utilities::MPI::this_mpi_process(comm);
+  inverse_density_ = 1.0 / rho_f;
+  outgoing_.assign(Utilities::MPI::n_mpi_processes(comm), {});
+  slot_.assign(table.n_cells(), -1);
+  clear();
+}
+
+void PointExchange::clear()
+{
+  for (auto &buffer : outgoing_)
+    buffer.clear();
+  for (const int c : cells_)
+    slot_[c] = -1;
+  cells_.clear();
+  B_.clear();
+  G_.clear();
+}
+
+void PointExchange::add(const int cell, const double N[8], const double beta,
+                        const Tensor<1, 3> &g)
+{
+  auto &b = outgoing_[table_->owner(cell)];
+  b.push_back(cell);
+  b.insert(b.end(), N, N + 8);
+  b.push_back(beta);
+  for (unsigned int d = 0; d < 3; ++d)
+    b.push_back(g[d]);
+}
+
+void PointExchange::accumulate(const double *r)
+{
+  const int c = static_cast<int>(r[0]);
+  if (slot_[c] < 0)
+  {
+    slot_[c] = cells_.size();
+    cells_.push_back(c);
+    B_.resize(B_.size() + 64, 0.0);
+    G_.resize(G_.size() + 24, 0.0);
+  }
+  double *B = &B_[64 * slot_[c]], *G = &G_[24 * slot_[c]];
+  const double *N = r + 1, beta = r[9], *g = r + 10;
+  for (unsigned int i = 0; i < 8; ++i)
+  {
+    const double bN = beta * N[i];
+    for (unsigned int j = 0; j < 8; ++j)
+      B[8 * i + j] += bN * N[j];
+    for (unsigned int d = 0; d < 3; ++d)
+      G[3 * i + d] += N[i] * g[d];
+  }
+}
+
+void PointExchange::communicate()
+{
+  // Particles whose cell this rank owns need no message.
+  std::map<unsigned int, std::vector<double>> send;
+  for (unsigned int r = 0; r < outgoing_.size(); ++r)
+  {
+    auto &buffer = outgoing_[r];
+    if (r == rank_)
+    {
+      for (std::size_t q = 0; q < buffer.size(); q += record_size)
+        accumulate(&buffer[q]);
+    }
+    else if (!buffer.empty())
+      send[r].swap(buffer);
+  }
+  const auto received = Utilities::MPI::some_to_some(comm_, send);
+  for (const auto &[r, buffer] : received)
+    for (std::size_t q = 0; q < buffer.size(); q += record_size)
+      accumulate(&buffer[q]);
+  for (auto &[r, buffer] : send) // keep the capacity for the next step
+    outgoing_[r].swap(buffer);
+}
+
+void PointExchange::assemble(const VectorType &solution,
+                             const AffineConstraints<double> &cn, VectorType &rhs,
+                             TrilinosWrappers::SparseMatrix *matrix) const
+{
+  std::vector<types::global_dof_index> dofs(32);
+  Vector<double> R(32);
+  FullMatrix<double> K(32, 32);
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+  {
+    const int c = cells_[k];
+    const double *B = &B_[64 * k], *G = &G_[24 * k];
+    double u[3][8];
+    for (unsigned int d = 0; d < 4; ++d)
+      for (unsigned int v = 0; v < 8; ++v)
+      {
+        dofs[8 * d + v] = table_->system_dof(c, d, v);
+        if (d < 3)
+          u[d][v] = solution[dofs[8 * d + v]];
+      }
+    R = 0;
+    for (unsigned int i = 0; i < 8; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        double Bu = 0;
+        for (unsigned int j = 0; j < 8; ++j)
+          Bu += B[8 * i + j] * u[d][j];
+        R(8 * d + i) = -(Bu - G[3 * i + d]) * inverse_density_;
+      }
+    if (matrix)
+    {
+      K = 0;
+      for (unsigned int d = 0; d < 3; ++d)
+        for (unsigned int i = 0; i < 8; ++i)
+          for (unsigned int j = 0; j < 8; ++j)
+            K(8 * d + i, 8 * d + j) = B[8 * i + j] * inverse_density_;
+      cn.distribute_local_to_global(K, R, dofs, *matrix, rhs);
+    }
+    else
+      cn.distribute_local_to_global(R, dofs, rhs);
+  }
+}
+
+Tensor<1, 3> PointExchange::total_force_on_fluid(const VectorType &solution) const
+{
+  Tensor<1, 3> f;
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+  {
+    const int c = cells_[k];
+    const double *B = &B_[64 * k], *G = &G_[24 * k];
+    for (unsigned int d = 0; d < 3; ++d)
+      for (unsigned int i = 0; i < 8; ++i)
+      {
+        double Bu = 0;
+        for (unsigned int j = 0; j < 8; ++j)
+          Bu += B[8 * i + j] * solution[table_->system_dof(c, d, j)];
+        f[d] += Bu - G[3 * i + d];
+      }
+  }
+  for (unsigned int d = 0; d < 3; ++d)
+    f[d] = Utilities::MPI::sum(f[d], comm_);
+  return f;
+}
+} // namespace eunoe::coupling

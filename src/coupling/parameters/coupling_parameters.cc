@@ -1,0 +1,135 @@
+#include <eunoe/closures/drag/drag_model.h>
+#include <eunoe/closures/lift/saffman_mei.h>
+#include <eunoe/core/input_error.h>
+#include <eunoe/coupling/parameters/coupling_parameters.h>
+
+#include <cmath>
+
+namespace eunoe::coupling
+{
+void VoidFractionCouplingParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  using namespace dealii;
+  prm.enter_subsection("void fraction");
+  prm.declare_entry("read dem", "false", Patterns::Bool(),
+                    "start the particles from the DEM checkpoint 'dem file name' "
+                    "(written by eunoe-particles); false: from subsection insertion info");
+  prm.declare_entry(
+      "dem file name", "dem", Patterns::Anything(),
+      "prefix of the DEM checkpoint: <output path><dem file name>.checkpoint");
+  // Two names for one quantity: Lethe 2023 reads L^2 (m^2), today's Lethe L (m).
+  // TODO(parameter aliases): when src/core/parameter_file.* provides a general alias
+  // mechanism, declare the length as an alias of the factor there. Until then both keys
+  // are declared here with an impossible default (-1: not set) and a file may set one.
+  prm.declare_entry("l2 smoothing factor", "-1", Patterns::Double(),
+                    "L^2 (m^2) of the smoothed L2 projection of the PCM void fraction "
+                    "(thesis Eq. 6.40; the thesis uses L = 2 d_p); not set: 0");
+  prm.declare_entry("l2 smoothing length", "-1", Patterns::Double(),
+                    "L (m), today's Lethe name: the same as l2 smoothing factor = L^2; "
+                    "set at most one of the two");
+  prm.declare_entry("bound void fraction", "false", Patterns::Bool(),
+                    "clip the projected void fraction to [l2 lower bound, l2 upper bound] "
+                    "(breaks the conservation of the solid volume: the change is logged)");
+  prm.declare_entry("l2 lower bound", "0.36", Patterns::Double(0, 1), "");
+  prm.declare_entry("l2 upper bound", "1", Patterns::Double(0, 1), "");
+  prm.leave_subsection();
+}
+
+void VoidFractionCouplingParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                                      const std::string &file)
+{
+  prm.enter_subsection("void fraction");
+  mode = prm.get("mode");
+  read_dem = prm.get_bool("read dem");
+  dem_file_name = prm.get("dem file name");
+  const double factor = prm.get_double("l2 smoothing factor");
+  const double length = prm.get_double("l2 smoothing length");
+  bound_void_fraction = prm.get_bool("bound void fraction");
+  lower_bound = prm.get_double("l2 lower bound");
+  upper_bound = prm.get_double("l2 upper bound");
+  prm.leave_subsection();
+  if (mode != "pcm")
+    core::throw_input_error(file, "void fraction/mode",
+                            "'" + mode + "' is not built in the coupling", "pcm");
+  // -1 is the 'not set' default; any other negative value is an error.
+  if (factor != -1 && length != -1)
+    core::throw_input_error(file, "void fraction/l2 smoothing length",
+                            "both 'l2 smoothing factor' (L^2) and 'l2 smoothing length' "
+                            "(L) are set",
+                            "one of the two");
+  if (factor != -1 && factor < 0)
+    core::throw_input_error(file, "void fraction/l2 smoothing factor",
+                            "negative value " + std::to_string(factor), ">= 0 (m^2)");
+  if (length != -1 && length < 0)
+    core::throw_input_error(file, "void fraction/l2 smoothing length",
+                            "negative value " + std::to_string(length), ">= 0 (m)");
+  smoothing_factor = factor != -1 ? factor : (length != -1 ? length * length : 0.0);
+  if (bound_void_fraction && !(lower_bound < upper_bound))
+    core::throw_input_error(file, "void fraction/l2 lower bound",
+                            "the lower bound is not below the upper bound",
+                            "0 <= l2 lower bound < l2 upper bound <= 1");
+  if (dem_file_name.empty() && read_dem)
+    core::throw_input_error(file, "void fraction/dem file name", "empty",
+                            "the prefix of a DEM checkpoint");
+}
+
+void CFDDEMParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  using namespace dealii;
+  prm.enter_subsection("cfd-dem");
+  closures::DragParameters::declare_parameters(prm);
+  closures::LiftParameters::declare_parameters(prm);
+  prm.declare_entry("buoyancy force", "true", Patterns::Bool(),
+                    "-V_p rho_f g on each particle (the fluid's pressure is "
+                    "hydrostatic-free)");
+  prm.declare_entry("shear force", "true", Patterns::Bool(),
+                    "V_p div tau on each particle");
+  prm.declare_entry("pressure force", "true", Patterns::Bool(),
+                    "-V_p grad p on each particle");
+  // Patterns::Integer(0) so that 0 reaches parse_parameters and gets its own message.
+  prm.declare_entry("coupling frequency", "100", Patterns::Integer(0),
+                    "DEM steps per fluid step: dt_DEM = dt_fluid / coupling frequency");
+  prm.declare_entry("drag coupling", "semi_implicit",
+                    Patterns::Selection("semi_implicit|explicit"),
+                    "semi_implicit: beta_p multiplies the unknown fluid velocity; "
+                    "explicit: the drag of the last fluid solution on the right side");
+  prm.leave_subsection();
+}
+
+void CFDDEMParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                        const std::string &file)
+{
+  prm.enter_subsection("cfd-dem");
+  closures::DragParameters drag;
+  drag.parse_parameters(prm, file);
+  drag_model = drag.drag_model;
+  closures::LiftParameters lift;
+  lift.parse_parameters(prm);
+  saffman_lift_force = lift.saffman_lift_force;
+  buoyancy_force = prm.get_bool("buoyancy force");
+  shear_force = prm.get_bool("shear force");
+  pressure_force = prm.get_bool("pressure force");
+  const long cf = prm.get_integer("coupling frequency");
+  drag_coupling = prm.get("drag coupling") == "explicit" ? DragCoupling::explicit_drag
+                                                         : DragCoupling::semi_implicit;
+  prm.leave_subsection();
+  if (cf < 1)
+    core::throw_input_error(file, "cfd-dem/coupling frequency",
+                            "coupling frequency = " + std::to_string(cf),
+                            "an integer >= 1 (DEM steps per fluid step)");
+  coupling_frequency = static_cast<unsigned int>(cf);
+}
+
+void CouplingParameters::declare_parameters(dealii::ParameterHandler &prm)
+{
+  VoidFractionCouplingParameters::declare_parameters(prm);
+  CFDDEMParameters::declare_parameters(prm);
+}
+
+void CouplingParameters::parse_parameters(dealii::ParameterHandler &prm,
+                                          const std::string &file)
+{
+  void_fraction.parse_parameters(prm, file);
+  cfd_dem.parse_parameters(prm, file);
+}
+} // namespace eunoe::coupling

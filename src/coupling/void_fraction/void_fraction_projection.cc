@@ -1,0 +1,132 @@
+#include <eunoe/coupling/void_fraction/void_fraction_projection.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/vector.h>
+
+namespace eunoe::coupling
+{
+using namespace dealii;
+
+void VoidFractionProjection::setup(const DoFHandler<3> &eps_dof,
+                                   const FluidCellTable &table, const double L2,
+                                   MPI_Comm comm)
+{
+  comm_ = comm;
+  table_ = &table;
+  owned_ = eps_dof.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(eps_dof, relevant_);
+  // The mesh's constraints of the void-fraction space (hanging nodes). Periodic meshes
+  // are refused by the coupling (not built).
+  constraints_.clear();
+  constraints_.reinit(relevant_);
+  DoFTools::make_hanging_node_constraints(eps_dof, constraints_);
+  constraints_.close();
+  DynamicSparsityPattern dsp(relevant_);
+  DoFTools::make_sparsity_pattern(eps_dof, dsp, constraints_, false);
+  SparsityTools::distribute_sparsity_pattern(dsp, owned_, comm, relevant_);
+  matrix_.reinit(owned_, owned_, dsp, comm);
+  rhs_.reinit(owned_, comm);
+  lumped_mass_.reinit(owned_, comm);
+
+  const MappingQ<3> mapping(1);
+  const QGauss<3> quadrature(2);
+  FEValues<3> fv(mapping, eps_dof.get_fe(), quadrature,
+                 update_values | update_gradients | update_JxW_values);
+  const unsigned int n = eps_dof.get_fe().n_dofs_per_cell();
+  FullMatrix<double> A(n, n);
+  Vector<double> m(n);
+  std::vector<types::global_dof_index> d(n);
+  cell_index_.clear();
+  weights_.clear();
+  dofs_.clear();
+  for (const auto &cell : eps_dof.active_cell_iterators())
+  {
+    if (!cell->is_locally_owned())
+      continue;
+    fv.reinit(cell);
+    A = 0;
+    m = 0;
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        m(i) += fv.shape_value(i, q) * fv.JxW(q);
+        for (unsigned int j = 0; j < n; ++j)
+          A(i, j) += (fv.shape_value(i, q) * fv.shape_value(j, q) +
+                      L2 * fv.shape_grad(i, q) * fv.shape_grad(j, q)) *
+                     fv.JxW(q);
+      }
+    cell->get_dof_indices(d);
+    constraints_.distribute_local_to_global(A, m, d, matrix_, lumped_mass_);
+    cell_index_.push_back(cell->global_active_cell_index());
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      weights_.push_back(m(i));
+      dofs_.push_back(d[i]);
+    }
+  }
+  matrix_.compress(VectorOperation::add);
+  lumped_mass_.compress(VectorOperation::add);
+  TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+  amg_data.elliptic = true;
+  amg_data.higher_order_elements = false;
+  amg_data.smoother_sweeps = 2;
+  amg_.initialize(matrix_, amg_data);
+  pcm_.assign(table.n_cells(), 1.0);
+}
+
+unsigned int VoidFractionProjection::project(const std::vector<double> &solid,
+                                             VectorType &eps)
+{
+  const unsigned int n_cells = table_->n_cells();
+  double s = 0;
+  for (unsigned int c = 0; c < n_cells; ++c)
+  {
+    pcm_[c] = 1.0 - solid[c] / table_->volume(c);
+    s += solid[c];
+  }
+  pcm_solid_ = s;
+  rhs_ = 0;
+  Vector<double> local(8);
+  std::vector<types::global_dof_index> d(8);
+  for (std::size_t k = 0; k < cell_index_.size(); ++k)
+  {
+    const double e = pcm_[cell_index_[k]];
+    for (unsigned int i = 0; i < 8; ++i)
+    {
+      local(i) = e * weights_[8 * k + i];
+      d[i] = dofs_[8 * k + i];
+    }
+    constraints_.distribute_local_to_global(local, d, rhs_);
+  }
+  rhs_.compress(VectorOperation::add);
+  if (eps.size() != rhs_.size())
+  {
+    eps.reinit(owned_, comm_);
+    eps = 1.0;
+  }
+  SolverControl control(1000, tolerance * rhs_.l2_norm());
+  SolverCG<VectorType> cg(control);
+  cg.solve(matrix_, eps, rhs_, amg_);
+  constraints_.distribute(eps);
+  return control.last_step();
+}
+
+double VoidFractionProjection::solid_volume(const VectorType &eps) const
+{
+  // int (1 - eps_h) = sum_j (1 - eps_j) int phi_j (the partition of unity).
+  VectorType owned(owned_, comm_);
+  owned = eps;
+  double s = 0;
+  for (const auto i : owned_)
+    s += (1.0 - owned[i]) * lumped_mass_[i];
+  return Utilities::MPI::sum(s, comm_);
+}
+} // namespace eunoe::coupling

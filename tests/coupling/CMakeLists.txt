@@ -1,0 +1,13 @@
+# Tests of eunoe_coupling (issue 11). Each checks a physical or numerical fact; see the
+# comment at the top of each source.
+set(_coupling_libs core closures dem fluid coupling)
+eunoe_add_test(NAME coupling_void_fraction SOURCES void_fraction_conservation.cc
+               LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 120)
+eunoe_add_test(NAME coupling_momentum_exchange SOURCES momentum_exchange.cc
+               LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 200)
+eunoe_add_test(NAME coupling_bad_input SOURCES bad_input.cc LIBRARIES core TIMEOUT 60)
+if(TARGET eunoe-fluid-particles)
+  add_dependencies(test_coupling_bad_input eunoe-fluid-particles)
+endif()
+eunoe_add_test(NAME coupling_settling_sphere SOURCES settling_sphere.cc
+               LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 300)
