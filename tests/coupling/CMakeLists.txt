@@ -11,3 +11,5 @@ if(TARGET eunoe-fluid-particles)
 endif()
 eunoe_add_test(NAME coupling_settling_sphere SOURCES settling_sphere.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 300)
+eunoe_add_test(NAME coupling_frozen_bed SOURCES frozen_bed.cc LIBRARIES ${_coupling_libs}
+               RANKS 2 TIMEOUT 300)
