@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -348,10 +349,26 @@ void CFDDEMSolver::run()
   const auto start = Clock::now();
   const double t0 = time();
   unsigned int steps = 0;
+  const std::string series = sc.output_path + sc.output_name + "_time_series.csv";
+  if (rank == 0)
+    std::ofstream(series)
+        << "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J\n";
   while (time() < sc.time_end - 1e-9 * dt)
   {
     step();
     ++steps;
+    {
+      const auto profile = fluid->axial_pressure();
+      const double dp =
+          profile.empty() ? 0.0 : profile.front().second - profile.back().second;
+      const double height = bed_height();
+      const unsigned long n = dem->n_global_particles();
+      const double ke = dem->kinetic_energy();
+      if (rank == 0)
+        std::ofstream(series, std::ios::app)
+            << std::setprecision(10) << time() << ',' << dp << ',' << height << ',' << n
+            << ',' << ke << '\n';
+    }
     if (sc.output_frequency > 0 && fluid->step_number() % sc.output_frequency == 0)
       fluid->output_results();
     const double wall = seconds_since(start);
@@ -376,6 +393,23 @@ void CFDDEMSolver::run()
               << ", exchange " << timing.exchange / s << ", fluid " << timing.fluid / s
               << ", forces " << timing.forces / s << std::endl;
   }
+}
+
+double CFDDEMSolver::bed_height() const
+{
+  // Along -g: from the lowest particle's bottom to the highest particle's top.
+  const auto &p = dem->particles();
+  const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+  {
+    const double h = p.x[k].x * up[0] + p.x[k].y * up[1] + p.x[k].z * up[2];
+    lo = std::min(lo, h - p.radius[k]);
+    hi = std::max(hi, h + p.radius[k]);
+  }
+  lo = dealii::Utilities::MPI::min(lo, comm);
+  hi = dealii::Utilities::MPI::max(hi, comm);
+  return hi > lo ? hi - lo : 0.0;
 }
 
 double CFDDEMSolver::particle_volume() const

@@ -15,9 +15,11 @@ namespace eunoe::coupling::test
 {
 struct BoxCase
 {
-  std::string box = "0,0,0 : 0.04,0.04,0.04 : false"; ///< hyper_rectangle arguments
+  std::string grid_type = "hyper_rectangle";
+  std::string box = "0,0,0 : 0.04,0.04,0.04 : false"; ///< the grid type's arguments
   unsigned int refinement = 3;
   double diameter = 2e-3, particle_density = 2500;
+  double gz = -9.81; ///< gravity along z (m/s^2)
   unsigned long number = 0;
   std::string insertion; ///< the body of subsection insertion info
   std::string cfd_dem;   ///< extra lines of subsection cfd-dem
@@ -37,22 +39,23 @@ inline std::string case_text(const BoxCase &c)
        "\n  set output frequency = 0\n  set output boundaries = false\n"
        "  set output path = " +
        c.output_path + "\nend\n";
-  t += "subsection mesh\n  set type = dealii\n  set grid type = hyper_rectangle\n"
-       "  set grid arguments = " +
-       c.box + "\n  set initial refinement = " + std::to_string(c.refinement) + "\nend\n";
+  t += "subsection mesh\n  set type = dealii\n  set grid type = " + c.grid_type +
+       "\n  set grid arguments = " + c.box +
+       "\n  set initial refinement = " + std::to_string(c.refinement) + "\nend\n";
   t += "subsection physical properties\n  subsection fluid 0\n"
        "    set kinematic viscosity = 1e-6\n    set density = 1000\n  end\nend\n";
   t += "subsection boundary conditions\n" + c.boundary_conditions + "end\n";
   t += "subsection void fraction\n  set mode = pcm\n" + c.void_fraction + "end\n";
   t += "subsection cfd-dem\n  set void fraction time derivative = false\n" + c.cfd_dem +
        "end\n";
-  t +=
-      "subsection lagrangian physical properties\n  set gx = 0\n  set gy = 0\n"
-      "  set gz = -9.81\n  set number of particle types = 1\n  subsection particle type 0\n"
-      "    set size distribution type = uniform\n    set diameter = " +
-      std::to_string(c.diameter) + "\n    set number = " + std::to_string(c.number) +
-      "\n    set density particles = " + std::to_string(c.particle_density) +
-      "\n  end\nend\n";
+  t += "subsection lagrangian physical properties\n  set gx = 0\n  set gy = 0\n"
+       "  set gz = " +
+       std::to_string(c.gz) +
+       "\n  set number of particle types = 1\n  subsection particle type 0\n"
+       "    set size distribution type = uniform\n    set diameter = " +
+       std::to_string(c.diameter) + "\n    set number = " + std::to_string(c.number) +
+       "\n    set density particles = " + std::to_string(c.particle_density) +
+       "\n  end\nend\n";
   t += "subsection insertion info\n" + c.insertion + "end\n";
   t += "subsection non-linear solver\n  set tolerance = 1e-10\n  set max iterations = 10\n"
        "  set verbosity = quiet\nend\n";

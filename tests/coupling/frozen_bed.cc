@@ -23,8 +23,10 @@ namespace
 bool run_case(const std::string &law)
 {
   test::BoxCase c;
+  c.grid_type = "subdivided_hyper_rectangle";
   c.box = "2,1,1 : 0,0,0 : 0.08,0.04,0.04 : true";
   c.refinement = 3;
+  c.gz = 0;
   c.number = 4096;
   c.particle_density = 1e7;
   c.boundary_conditions =
@@ -60,14 +62,8 @@ bool run_case(const std::string &law)
       "    set Function expression = (x > 0.02 && x < 0.06) ? 0.01 / 0.73191 : 0.01; "
       "0; 0; 0\n  end\nend\n";
   c.output_path = "./output-frozen-" + law + "/";
-  std::string text = test::case_text(c);
-  text.replace(text.find("hyper_rectangle"), 15, "subdivided_hyper_rectangle");
-  text.replace(text.find("set gz = -9.81"), 14, "set gz = 0");
-  dealii::ParameterHandler prm;
-  CFDDEMSolver::declare_parameters(prm);
-  eunoe::core::parse_parameter_string(prm, text, law);
-  CFDDEMSolver s(MPI_COMM_WORLD);
-  s.parse_parameters(prm, law);
+  auto solver = test::make_solver(c, law);
+  auto &s = *solver;
   s.setup();
   for (int n = 0; n < 30; ++n)
     s.step();

@@ -32,6 +32,7 @@ double law_terminal_velocity(const eunoe::closures::DragModel &drag, double eps,
 bool run_case(const std::string &law)
 {
   test::BoxCase c;
+  c.grid_type = "subdivided_hyper_rectangle";
   c.box = "4,4,16 : -0.03,-0.03,0 : 0.03,0.03,0.24 : true";
   // Walls and floor no-slip, the top (id 5) natural: it sets the pressure level.
   c.boundary_conditions = "  set number = 5\n";
@@ -51,14 +52,8 @@ bool run_case(const std::string &law)
   c.void_fraction = "  set l2 smoothing factor = 1.6e-5\n";
   c.time_step = 4e-3;
   c.output_path = "./output-settling-" + law + "/";
-  std::string text = test::case_text(c);
-  // subdivided_hyper_rectangle, not hyper_rectangle
-  text.replace(text.find("hyper_rectangle"), 15, "subdivided_hyper_rectangle");
-  dealii::ParameterHandler prm;
-  CFDDEMSolver::declare_parameters(prm);
-  eunoe::core::parse_parameter_string(prm, text, law);
-  CFDDEMSolver s(MPI_COMM_WORLD);
-  s.parse_parameters(prm, law);
+  auto solver = test::make_solver(c, law);
+  auto &s = *solver;
   s.setup();
   const unsigned int steps = 100;
   double v_before = 0;

@@ -71,6 +71,8 @@ public:
   const MomentumBalance &momentum_balance() const { return balance; }
   const CouplingTimes &times() const { return timing; }
   const CouplingParameters &parameters() const { return prm; }
+  /// Extent of the particles along -g, lowest bottom to highest top (m).
+  double bed_height() const;
   /// Particles' volume sum_p V_p (m^3).
   double particle_volume() const;
   /// Mean velocity of the particles (m/s) and mean void fraction at the particles.
