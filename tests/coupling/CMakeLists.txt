@@ -13,3 +13,5 @@ eunoe_add_test(NAME coupling_settling_sphere SOURCES settling_sphere.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 300)
 eunoe_add_test(NAME coupling_frozen_bed SOURCES frozen_bed.cc LIBRARIES ${_coupling_libs}
                RANKS 2 TIMEOUT 300)
+eunoe_add_test(NAME coupling_appendix_b2 SOURCES appendix_b2.cc LIBRARIES ${_coupling_libs}
+               TIMEOUT 60)
