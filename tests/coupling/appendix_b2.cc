@@ -1,7 +1,7 @@
 // The thesis's Appendix B.2 (tests/coupling/appendix_b2.prm: the printed file with the
 // viscosity corrected to 8.38e-7 m^2/s) is read by the coupling unchanged: every section
 // parses, the coupling's keys have the printed values (coupling frequency 100, rong,
-// Saffman lift, model A, L^2 = 2.8387584e-5 m^2 = (5.328 mm)^2),
+// Saffman lift, L^2 = 2.8387584e-5 m^2 = (5.328 mm)^2),
 // and set-up stops only at the missing DEM checkpoint ('read dem', 'dem file name' =
 // dem), an input error naming the file and the key.
 #include <eunoe/core/input_error.h>
