@@ -51,6 +51,8 @@ public:
 
   // State and global diagnostics (collective where they reduce over ranks).
   const ParticleStorage &particles() const { return p; }
+  /// The coupling writes its columns (fluid force, torque, cell) between advance() calls.
+  ParticleStorage &coupling_particles() { return p; }
   /// Simulated time: carried in the checkpoint (a restart with another time step goes
   /// on from the saved time), plus the steps since of the current time step.
   double time() const
