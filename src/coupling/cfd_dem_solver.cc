@@ -1,5 +1,6 @@
 #include <eunoe/closures/drag/particle_reynolds.h>
 #include <eunoe/closures/lift/saffman_mei.h>
+#include <eunoe/core/atomic_file.h>
 #include <eunoe/core/input_error.h>
 #include <eunoe/coupling/cfd_dem_solver.h>
 #include <eunoe/coupling/forces/fluid_at_particle.h>
@@ -86,12 +87,13 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
   if (fluid_prm.simulation_control.method == "steady")
     core::throw_input_error(f, "simulation control/method", "the coupling is transient",
                             "bdf1 | bdf2");
-  if (fluid_prm.restart.restart || fluid_prm.restart.checkpoint)
-    core::throw_input_error(f, "restart/checkpoint",
-                            "checkpoints of the coupled run are not built yet",
-                            "false (restart/restart and restart/checkpoint)");
+  if (fluid_prm.restart.checkpoint && fluid_prm.restart.frequency == 0)
+    core::throw_input_error(f, "restart/frequency",
+                            "checkpoints are written every `frequency` fluid steps",
+                            "an integer >= 1");
+  checkpoint_filename = fluid_prm.restart.filename;
   const auto &sc = fluid_prm.simulation_control;
-  if (prm.void_fraction.read_dem)
+  if (prm.void_fraction.read_dem && !fluid_prm.restart.restart)
   {
     const std::string ck =
         dem::checkpoint_file_name(sc.output_path, prm.void_fraction.dem_file_name);
@@ -110,6 +112,10 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
   dem_prm.restart.restart = prm.void_fraction.read_dem;
   dem_prm.restart.filename = prm.void_fraction.dem_file_name;
   dem_prm.restart.checkpoint = false;
+  // The coupled checkpoint is written by the coupling (write_checkpoint), never by the
+  // fluid or the DEM on their own schedules; a restart starts both from its parts.
+  if (fluid_prm.restart.restart)
+    read_coupled_checkpoint();
   rho_f = fluid_prm.physical_properties.density;
   mu = fluid_prm.physical_properties.kinematic_viscosity * rho_f;
   for (unsigned int d = 0; d < 3; ++d)
@@ -153,9 +159,32 @@ void CFDDEMSolver::setup()
         std::to_string(dem->lost_particles()) + " particle(s) lie outside the mesh",
         "particles inside the mesh of subsection mesh (a checkpoint of the same mesh)");
   locate_particles(true);
-  compute_void_fraction(true);
+  if (fluid->restarted())
+  {
+    // The fluid's void-fraction levels are the checkpoint's; the projection's warm start
+    // is the last projected field (the fluid's current level), as in the uninterrupted
+    // run, so that the restart continues to round-off. Both clocks come from the parts.
+    const double dt = fluid_prm.simulation_control.time_step;
+    if (std::abs(dem->time() - fluid->time()) > 1e-9 * dt)
+      core::throw_input_error(file, "restart/filename",
+                              "the parts of the coupled checkpoint are at different times "
+                              "(fluid " +
+                                  std::to_string(fluid->time()) + " s, DEM " +
+                                  std::to_string(dem->time()) + " s)",
+                              "a checkpoint written by eunoe-fluid-particles");
+    const auto &level = fluid->void_fraction();
+    const auto &owned = fluid->void_fraction_dof_handler().locally_owned_dofs();
+    eps.reinit(owned, comm);
+    for (const auto i : owned)
+      eps[i] = level[i];
+    eps.compress(dealii::VectorOperation::insert);
+    eps_all.update(eps);
+  }
+  else
+    compute_void_fraction(true);
   solution.update(fluid->solution());
-  if (fluid_prm.simulation_control.output_frequency > 0)
+  // A restart continues the checkpoint's .pvd (its step was written by the first run).
+  if (fluid_prm.simulation_control.output_frequency > 0 && !fluid->restarted())
     fluid->output_results();
 }
 
@@ -237,6 +266,7 @@ void CFDDEMSolver::evaluate_and_send()
   f_explicit.resize(n);
   f_other.resize(n);
   const auto &c = prm.cfd_dem;
+  std::string bad_void_fraction;
   for (unsigned int k = 0; k < n; ++k)
   {
     const int cell = p.fluid_cell[k];
@@ -251,7 +281,9 @@ void CFDDEMSolver::evaluate_and_send()
     u_used[k] = f.u;
     const Tensor<1, 3> s = f.u - v_used[k];
     // The laws take eps in (0, 1] (Lethe: min(eps, 1)); the projection may overshoot 1
-    // slightly near the bed's edge.
+    // slightly near the bed's edge. Not above 0 (or NaN) stops the run (the guard).
+    if (!(f.eps > 0) && bad_void_fraction.empty())
+      bad_void_fraction = void_fraction_failure(k, f.eps);
     eps_p[k] = std::min(f.eps, 1.0);
     slip[k] = s.norm();
     diam[k] = d;
@@ -271,6 +303,7 @@ void CFDDEMSolver::evaluate_and_send()
     f_explicit[k] = lift + (model_b ? pressure + shear : Tensor<1, 3>());
     f_other[k] = buoyancy + (model_b ? Tensor<1, 3>() : pressure + shear);
   }
+  stop_on_first(bad_void_fraction);
   drag->compute_beta(dealii::make_array_view(std::as_const(eps_p)),
                      dealii::make_array_view(std::as_const(slip)),
                      dealii::make_array_view(std::as_const(diam)), rho_f, mu,
@@ -333,9 +366,11 @@ void CFDDEMSolver::step()
   t = Clock::now();
   solution.update(fluid->solution());
   timing.exchange += seconds_since(t);
+  check_fluid_solution();
   t = Clock::now();
   set_particle_forces();
   timing.forces += seconds_since(t);
+  check_particle_forces();
   t = Clock::now();
   dem->advance(prm.cfd_dem.coupling_frequency);
   timing.dem += seconds_since(t);
@@ -351,8 +386,22 @@ void CFDDEMSolver::run()
   unsigned int steps = 0;
   const std::string series = sc.output_path + sc.output_name + "_time_series.csv";
   if (rank == 0)
-    std::ofstream(series)
-        << "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J\n";
+  {
+    // A restart keeps the rows up to the checkpoint's time (a run that went on past its
+    // last checkpoint wrote more), so the file reads as that of the uninterrupted run.
+    std::string kept = "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J\n";
+    std::ifstream in(series);
+    if (fluid->restarted() && in)
+    {
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line))
+        if (!line.empty() && std::strtod(line.c_str(), nullptr) <= t0 + 1e-9 * dt)
+          kept += line + '\n';
+    }
+    in.close();
+    core::write_file_atomically(series, kept);
+  }
   while (time() < sc.time_end - 1e-9 * dt)
   {
     step();
@@ -371,6 +420,9 @@ void CFDDEMSolver::run()
     }
     if (sc.output_frequency > 0 && fluid->step_number() % sc.output_frequency == 0)
       fluid->output_results();
+    if (fluid_prm.restart.checkpoint &&
+        fluid->step_number() % fluid_prm.restart.frequency == 0)
+      write_checkpoint();
     const double wall = seconds_since(start);
     const double simulated = time() - t0;
     const unsigned long n = dem->n_global_particles();

@@ -15,3 +15,10 @@ eunoe_add_test(NAME coupling_frozen_bed SOURCES frozen_bed.cc LIBRARIES ${_coupl
                RANKS 2 TIMEOUT 300)
 eunoe_add_test(NAME coupling_appendix_b2 SOURCES appendix_b2.cc LIBRARIES ${_coupling_libs}
                TIMEOUT 60)
+eunoe_add_test(NAME coupling_restart SOURCES restart.cc LIBRARIES ${_coupling_libs} RANKS 2
+               TIMEOUT 200)
+eunoe_add_test(NAME coupling_run_guards SOURCES run_guards.cc LIBRARIES ${_coupling_libs}
+               TIMEOUT 120)
+if(TARGET eunoe-fluid-particles)
+  add_dependencies(test_coupling_run_guards eunoe-fluid-particles)
+endif()

@@ -1,7 +1,8 @@
 // Bad input of eunoe-fluid-particles: a clear message naming the file and the key, exit
 // status 2, nothing written (the output path is not created): coupling frequency = 0, an
 // unknown drag model, a negative smoothing length, both smoothing keys, a missing DEM
-// checkpoint, a mapping the coupling does not support.
+// checkpoint, a mapping the coupling does not support, a missing coupled checkpoint
+// (restart = true).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +34,8 @@ std::string case_text(const std::string &output, const BadCase &c)
     vf += c.key_line;
   else if (c.section == "cfd-dem")
     cfd += c.key_line;
+  else if (c.section == "restart")
+    fem = "subsection restart\n" + c.key_line + "end\n";
   else
     fem = "subsection FEM\n" + c.key_line + "end\n";
   return t + vf + "end\n" + cfd + "end\n" + fem;
@@ -53,7 +56,9 @@ int main()
       {"missing_dem.prm", "void fraction",
        "  set read dem = true\n  set dem file name = nothere\n",
        "void fraction/dem file name"},
-      {"mapping_order_2.prm", "FEM", "  set mapping order = 2\n", "FEM/mapping order"}};
+      {"mapping_order_2.prm", "FEM", "  set mapping order = 2\n", "FEM/mapping order"},
+      {"missing_coupled_checkpoint.prm", "restart",
+       "  set restart = true\n  set filename = nothere\n", "restart/filename"}};
   const char *bin = std::getenv("EUNOE_BINARY_DIR");
   const std::string program = std::string(bin ? bin : ".") + "/bin/eunoe-fluid-particles";
   if (!std::ifstream(program))

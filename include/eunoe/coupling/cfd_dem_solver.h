@@ -24,6 +24,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,14 @@ struct CouplingTimes
 struct MomentumBalance
 {
   dealii::Tensor<1, 3> on_fluid, on_particles;
+};
+
+/// A coupled run stopped by a run guard (non-finite fluid solution or particle force,
+/// void fraction at a particle <= 0); the message names time, position and cell.
+class CouplingRunFailure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
 };
 
 class CFDDEMSolver
@@ -61,6 +70,11 @@ public:
   void setup();
   /// One fluid step with its `coupling frequency` DEM steps.
   void step();
+  /// Writes fluid and particles as one checkpoint generation, committed atomically
+  /// (src/coupling/cfd_dem_checkpoint.cc). Collective; between two step() calls.
+  void write_checkpoint();
+  /// Whether setup() restarted from a coupled checkpoint (restart/restart = true).
+  bool restarted() const { return fluid && fluid->restarted(); }
 
   // State and diagnostics (collective where they reduce).
   double time() const { return fluid->time(); }
@@ -105,6 +119,10 @@ private:
   MomentumBalance balance;
   CouplingTimes timing;
   double max_outside = 0;
+  // subsection restart: the coupled checkpoint's prefix (restart/filename; the fluid's
+  // and the DEM's are set to the generation's part) and the last generation.
+  std::string checkpoint_filename;
+  unsigned int generation = 0;
 
   // Per owned particle, valid within one fluid step (the DEM does not reorder the
   // particles between the exchange and the drag).
@@ -121,5 +139,13 @@ private:
   void compute_void_fraction(bool initial);
   void evaluate_and_send();
   void set_particle_forces();
+  /// restart/restart: checks the coupled header and both parts, points the fluid and
+  /// the DEM at the generation's files; InputError naming the file and restart/filename.
+  void read_coupled_checkpoint();
+  // Run guards (src/coupling/cfd_dem_guards.cc); collective, throw CouplingRunFailure.
+  void stop_on_first(const std::string &local_message) const;
+  void check_fluid_solution() const;
+  void check_particle_forces() const;
+  std::string void_fraction_failure(unsigned int k, double eps) const;
 };
 } // namespace eunoe::coupling

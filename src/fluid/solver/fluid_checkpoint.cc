@@ -15,6 +15,7 @@
 // checksum of every file before p4est reads anything, so a missing, truncated or corrupt
 // checkpoint is an InputError naming the file and restart/filename, not a crash.
 #include <eunoe/core/atomic_file.h>
+#include <eunoe/core/file_checksum.h>
 #include <eunoe/core/input_error.h>
 #include <eunoe/fluid/solver/fluid_dynamics_vans.h>
 
@@ -41,57 +42,16 @@ using namespace dealii;
 
 namespace
 {
+using core::file_checksum;
+using core::fnv1a;
+using core::hex_double;
+using core::hex_u64;
 constexpr unsigned int checkpoint_format = 1;
 const char *const checkpoint_title =
     "# eunoe-fluid checkpoint (FluidDynamicsVANS); do not edit";
 // Files that parallel::distributed::Triangulation::save(name) may write.
 const std::vector<std::string> mesh_suffixes = {"", ".info", "_fixed.data",
                                                 "_variable.data"};
-
-std::string hex_double(const double v)
-{
-  char b[64];
-  std::snprintf(b, sizeof b, "%a", v);
-  return b;
-}
-
-std::string hex_u64(const std::uint64_t v)
-{
-  char b[32];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
-
-constexpr std::uint64_t fnv_offset = 1469598103934665603ull, fnv_prime = 1099511628211ull;
-
-std::uint64_t fnv1a(const char *data, const std::size_t n, std::uint64_t h = fnv_offset)
-{
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= fnv_prime;
-  }
-  return h;
-}
-
-/// Size and FNV-1a checksum of a file; false when it cannot be opened or read.
-bool file_checksum(const std::string &path, std::uint64_t &size, std::uint64_t &hash)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return false;
-  std::vector<char> buffer(1 << 20);
-  size = 0;
-  hash = fnv_offset;
-  while (in)
-  {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    hash = fnv1a(buffer.data(), n, hash);
-    size += n;
-  }
-  return in.eof() && !in.bad();
-}
 
 /// Flushes a file written by another library (p4est, MPI-IO) to the disk.
 void sync_file(const std::string &path)

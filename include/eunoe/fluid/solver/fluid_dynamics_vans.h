@@ -217,6 +217,16 @@ public:
   /// atomically. Collective; call after setup(). run() calls it every restart/frequency
   /// steps when restart/checkpoint = true.
   void write_checkpoint();
+  /// Writes the next checkpoints under the prefix @p filename (instead of
+  /// restart/filename) as a new series: the files of earlier checkpoints are left alone.
+  /// The coupling writes each of its generations under its own prefix and removes the
+  /// old one itself, after its own header committed the new one.
+  void set_checkpoint_filename(const std::string &filename)
+  {
+    prm_.restart.filename = filename;
+    checkpoint_generation_ = 0;
+    checkpoint_files_.clear();
+  }
   /// Whether setup() restarted from a checkpoint (restart/restart = true).
   bool restarted() const { return restarted_; }
 
