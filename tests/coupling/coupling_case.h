@@ -31,6 +31,22 @@ struct BoxCase
   std::string output_path = "./output/";
 };
 
+/// Boundary conditions of a colorized box (ids 0-5): slip side walls (0-3), inflow
+/// @p w (m/s) along z through the bottom (4), natural top (5).
+inline std::string inflow_from_below(const double w)
+{
+  std::string t = "  set number = 5\n";
+  for (int id = 0; id < 4; ++id)
+    t += "  subsection bc " + std::to_string(id) + "\n    set id = " + std::to_string(id) +
+         "\n    set type = slip\n  end\n";
+  return t +
+         "  subsection bc 4\n    set id = 4\n    set type = function\n"
+         "    subsection u\n      set Function expression = 0\n    end\n"
+         "    subsection v\n      set Function expression = 0\n    end\n"
+         "    subsection w\n      set Function expression = " +
+         std::to_string(w) + "\n    end\n  end\n";
+}
+
 inline std::string case_text(const BoxCase &c)
 {
   std::string t = "set dimension = 3\n";

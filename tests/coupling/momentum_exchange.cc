@@ -19,16 +19,7 @@ bool run_case(const std::string &model, const std::string &coupling)
   c.box = "0,0,0 : 0.04,0.04,0.08 : true";
   c.refinement = 3;
   c.number = 1500;
-  c.boundary_conditions =
-      "  set number = 5\n"
-      "  subsection bc 0\n    set id = 0\n    set type = slip\n  end\n"
-      "  subsection bc 1\n    set id = 1\n    set type = slip\n  end\n"
-      "  subsection bc 2\n    set id = 2\n    set type = slip\n  end\n"
-      "  subsection bc 3\n    set id = 3\n    set type = slip\n  end\n"
-      "  subsection bc 4\n    set id = 4\n    set type = function\n"
-      "    subsection u\n      set Function expression = 0\n    end\n"
-      "    subsection v\n      set Function expression = 0\n    end\n"
-      "    subsection w\n      set Function expression = 0.05\n    end\n  end\n";
+  c.boundary_conditions = test::inflow_from_below(0.05);
   c.cfd_dem = "  set vans model = " + model +
               "\n  set drag model = rong\n  set saffman lift force = true\n"
               "  set coupling frequency = 40\n  set drag coupling = " +
