@@ -285,6 +285,9 @@ void CFDDEMSolver::evaluate_and_send()
     exchange.add(p.fluid_cell[k], &shape_N[8 * k], semi ? beta[k] : 0.0, g);
   }
   exchange.communicate();
+  // The same exchange as cell averages in the SUPG/PSPG strong residual (doc/coupling.md).
+  exchange.cell_averages(exchange_cells, exchange_values);
+  fluid->set_strong_residual_exchange(exchange_cells, exchange_values);
 }
 
 void CFDDEMSolver::set_particle_forces()

@@ -7,11 +7,12 @@
 // pressure gradient must be -dp/dx = n beta(eps, U/eps) (U/eps) / eps, n = eps_s / V_p,
 // U the superficial velocity (the clear water's velocity ahead of the bed),
 // for the law (measured between the axial stations inside the bed, after the flow has
-// become steady). The issue asks 2 %; this test asserts 5 % because the coupling does not
-// reach 2 % yet: measured 3.0, 3.0, 3.3, 3.4 % low (rong, difelice, beetstra, gidaspow;
-// rong 2.8 % after 90 steps instead of 30), 11-14 % low at dt = 10 ms. The dt dependence
-// points at the PSPG term (doc/coupling.md, "Known limit"). It caught a 40 % error of
-// the inlet set-up while it was written: it can fail.
+// become steady). The issue asks 2 %, asserted here. Before the exchange entered the
+// SUPG/PSPG strong residual (doc/coupling.md) the gradient was 3.0-3.4 % low after 30
+// steps and the error grew with dt (PSPG's tau ~ dt let a flux bypass the drag); with it,
+// 1.9-2.1 % after 30 steps, 1.7-2.0 % after 60 and nearly independent of dt (rong
+// 1.8 % at dt = 5 ms; what remains is not explained yet). It caught
+// a 40 % error of the inlet set-up while it was written: it can fail.
 #include "coupling_case.h"
 
 #include <eunoe/closures/drag/particle_reynolds.h>
@@ -51,9 +52,7 @@ bool run_case(const std::string &law)
       "  set insertion box maximum y = 0.04\n  set insertion box maximum z = 0.04\n"
       "  set insertion distance threshold = 1.25\n";
   c.extra = "subsection post-processing\n  set axial pressure stations = 16\nend\n";
-  // B.2's fluid step. The PSPG term's strong residual does not see the point terms
-  // (doc/coupling.md): it lets a flux tau eps grad p / rho_f pass the drag, and tau ~ dt
-  // here, so the pressure gradient is low by ~dt (measured 11-14 % at dt = 10 ms).
+  // B.2's fluid step.
   c.time_step = 1e-3;
   // Start from the steady velocity (U in clear water, U / eps in the bed), so that a few
   // steps reach the steady state.
@@ -65,7 +64,7 @@ bool run_case(const std::string &law)
   auto solver = test::make_solver(c, law);
   auto &s = *solver;
   s.setup();
-  for (int n = 0; n < 30; ++n)
+  for (int n = 0; n < 60; ++n)
     s.step();
   // Stations are slab averages of width 5 mm; inside the bed away from its ends:
   // centres 32.5 .. 47.5 mm (10 mm = 2.5 L from the bed's ends).
@@ -92,7 +91,7 @@ bool run_case(const std::string &law)
                 "particle speed %.2e m/s\n",
                 law.c_str(), -slope, m, expected, eps, speed);
   return test::check(law + ": |-dp/dx - law| / law", std::abs(-slope - expected) / expected,
-                     0.05);
+                     0.02);
 }
 } // namespace
 

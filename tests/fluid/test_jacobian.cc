@@ -2,11 +2,12 @@
 // assembles (issue 10, item 10): every column of the assembled Jacobian is compared with
 // the central finite difference of the assembled residual in that unknown, on small
 // distorted meshes (2D Q1 and Q2, 3D Q1), for models A and B with grad-div on, BDF2 with
-// d eps/dt, a non-uniform eps and a non-uniform beta (momentum exchange) and an explicit
-// force. tau and gamma are frozen in the Jacobian (doc/fluid.md, "Non-linear solver"),
-// so the residual is evaluated with tau and gamma of a fixed velocity
-// (Input::stabilization_velocity); with that, the residual is a polynomial of degree 3
-// in the unknowns (the SUPG term tau r_m (u . grad w)).
+// d eps/dt, a non-uniform eps and a non-uniform beta (momentum exchange), an explicit
+// force and the CFD-DEM cell averages of the strong residual (Input::cell_exchange). tau
+// and gamma are frozen in the Jacobian (doc/fluid.md, "Non-linear solver"), so the residual
+// is evaluated with tau and gamma of a fixed velocity (Input::stabilization_velocity); with
+// that, the residual is a polynomial of degree 3 in the unknowns (the SUPG term tau r_m (u
+// . grad w)).
 //
 // Finite-difference step and norm: central differences with step h = 1e-5 (the nodal
 // values are O(1)) have a truncation error h^2/6 |R'''| ~ 1e-11 and a round-off error
@@ -123,6 +124,14 @@ bool check(const unsigned int degree, const unsigned int refinement, const bool 
   in.force = &force;
   in.source = &source;
   in.stabilization_velocity = &xs;
+  // The coupling's cell averages in the strong residual: beta_K ~ 1, g_K ~ 1 per cell.
+  std::vector<double> cell_exchange(tria.n_active_cells() * (dim + 1));
+  {
+    std::uniform_real_distribution<double> d(-1., 1.);
+    for (unsigned int k = 0; k < cell_exchange.size(); ++k)
+      cell_exchange[k] = k % (dim + 1) == 0 ? 1. + 0.5 * d(rng) : d(rng);
+  }
+  in.cell_exchange = cell_exchange.data();
   in.bdf_order = 2;
   const double dt = 1.0, dt_old = 0.8;
   in.alpha = eunoe::fluid::bdf_coefficients(2, dt, dt_old);

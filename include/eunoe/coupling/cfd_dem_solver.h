@@ -117,6 +117,10 @@ private:
   std::vector<dealii::Tensor<1, 3>> f_explicit; ///< [p] to the fluid (lift; B: + p, shear)
   std::vector<dealii::Tensor<1, 3>> f_other;    ///< [p] not to the fluid (buoyancy; A: p)
 
+  // The exchange's cell averages for the fluid's strong residual (one fluid step).
+  std::vector<dealii::types::global_cell_index> exchange_cells;
+  std::vector<double> exchange_values;
+
   void locate_particles(bool first);
   void compute_void_fraction(bool initial);
   void evaluate_and_send();

@@ -128,6 +128,28 @@ void PointExchange::assemble(const VectorType &solution,
   }
 }
 
+void PointExchange::cell_averages(std::vector<types::global_cell_index> &cells,
+                                  std::vector<double> &values) const
+{
+  cells.resize(cells_.size());
+  values.assign(4 * cells_.size(), 0.0);
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+  {
+    const int c = cells_[k];
+    const double *B = &B_[64 * k], *G = &G_[24 * k];
+    const double inverse_volume = 1.0 / table_->volume(c);
+    double *v = &values[4 * k];
+    for (unsigned int i = 0; i < 64; ++i)
+      v[0] += B[i];
+    for (unsigned int i = 0; i < 8; ++i)
+      for (unsigned int d = 0; d < 3; ++d)
+        v[1 + d] += G[3 * i + d];
+    for (unsigned int d = 0; d < 4; ++d)
+      v[d] *= inverse_volume;
+    cells[k] = static_cast<types::global_cell_index>(c);
+  }
+}
+
 Tensor<1, 3> PointExchange::total_force_on_fluid(const VectorType &solution) const
 {
   Tensor<1, 3> f;

@@ -500,6 +500,27 @@ void FluidDynamicsVANS<dim>::set_particle_fluid_force(const VectorType &force,
 }
 
 template <int dim>
+void FluidDynamicsVANS<dim>::set_strong_residual_exchange(
+    const std::vector<types::global_cell_index> &cells, const std::vector<double> &values)
+{
+  AssertThrow(values.size() == cells.size() * (dim + 1),
+              ExcMessage("set_strong_residual_exchange: dim + 1 values per cell"));
+  const auto &owned = assembler_.owned_cells();
+  if (owned_cell_position_.empty())
+    for (unsigned int c = 0; c < owned.size(); ++c)
+      owned_cell_position_[owned[c]] = c;
+  cell_exchange_.assign(owned.size() * (dim + 1), 0.);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    const auto it = owned_cell_position_.find(cells[k]);
+    AssertThrow(it != owned_cell_position_.end(),
+                ExcMessage("set_strong_residual_exchange: a cell that is not owned here"));
+    std::copy(values.begin() + k * (dim + 1), values.begin() + (k + 1) * (dim + 1),
+              cell_exchange_.begin() + static_cast<std::size_t>(it->second) * (dim + 1));
+  }
+}
+
+template <int dim>
 void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 {
   TimerOutput::Scope scope(*timer_,
@@ -517,6 +538,7 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   if (source_)
     source_->set_time(time_);
   in.source = source_.get();
+  in.cell_exchange = cell_exchange_.empty() ? nullptr : cell_exchange_.data();
   in.bdf_order = bdf_order_;
   in.alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
   in.inverse_dt = transient ? 1. / dt_ : 0.;

@@ -76,6 +76,7 @@ void VANSAssembler<dim>::reinit(
   lap_.assign(nc * nq * n, 0.);
   jxw_.assign(nc * nq, 0.);
   h_.assign(nc, 0.);
+  owned_cells_.assign(nc, 0);
   points_.resize(nc * nq);
   sol_lid_.assign(nc * nd, -1);
   eps_lid_.assign(nc * n, -1);
@@ -124,6 +125,7 @@ void VANSAssembler<dim>::reinit(
       }
     }
     h_[c] = equivalent_diameter<dim>(cell->measure());
+    owned_cells_[c] = cell->global_active_cell_index();
     cell->get_dof_indices(dofs);
     ecell->get_dof_indices(edofs);
     fcell->get_dof_indices(fdofs);
@@ -285,6 +287,15 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
     std::fill(cell_schur_.begin(), cell_schur_.end(), 0.);
   const double h = h_[cell];
   double *uN = advected_shape_.data();
+  // The particles' exchange in the strong residual only: (beta_K u - g_K) / rho_f.
+  double b_strong = 0, f_strong[dim] = {};
+  if (in.cell_exchange)
+  {
+    const double *x = in.cell_exchange + static_cast<std::size_t>(cell) * (dim + 1);
+    b_strong = x[0] * in.inverse_density;
+    for (unsigned int d = 0; d < dim; ++d)
+      f_strong[d] = x[1 + d] * in.inverse_density;
+  }
 
   for (unsigned int q = 0; q < nq; ++q)
   {
@@ -402,7 +413,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
       }
       viscous_eps[d] = model_a ? nu * ge : 0.; // nu (grad u) grad eps
       m0[d] = eps * (u_t[d] + adv) + b * u[d] - f[d] - src[d];
-      r_m[d] = m0[d] + cp * gp[d] - cpnu * lapu[d];
+      r_m[d] = m0[d] + cp * gp[d] - cpnu * lapu[d] + b_strong * u[d] - f_strong[d];
       div += gu[d][d];
       ugeps += u[d] * geps[d];
       unorm2 += u[d] * u[d];
@@ -486,7 +497,7 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
         for (unsigned int e = 0; e < dim; ++e)
           ge += G[e * n + j] * geps[e];
       galerkin[j] = (reaction + nu * ge) * JxW;
-      strong[j] = (reaction - viscous) * JxW;
+      strong[j] = (reaction + b_strong * N[j] - viscous) * JxW;
       for (unsigned int c = 0; c < dim; ++c)
         continuity[c * n + j] = (eps * G[c * n + j] + N[j] * geps[c]) * JxW;
       njw[j] = N[j] * JxW;

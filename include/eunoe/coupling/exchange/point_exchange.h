@@ -45,6 +45,13 @@ public:
   /// The fluid's point-term assembler (FluidDynamicsVANS::set_point_term_assembler).
   void assemble(const VectorType &solution, const dealii::AffineConstraints<double> &c,
                 VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix) const;
+  /// The point terms of each owned cell with particles as cell averages, for the fluid's
+  /// strong residual (FluidDynamicsVANS::set_strong_residual_exchange): @p cells the
+  /// global active cell indices, @p values per cell beta_K = sum_p beta_p / |K| and
+  /// g_K = sum_p g_p / |K| (3 values). By sum_i N_i = 1, sum_ij B_K,ij = sum_p beta_p and
+  /// sum_i G_K,i = sum_p g_p.
+  void cell_averages(std::vector<dealii::types::global_cell_index> &cells,
+                     std::vector<double> &values) const;
   /// The total exchange force on the fluid (N), sum_K sum_i (B_K u - G_K)_i, from the
   /// fluid's own (ghosted) solution on the owners. Collective.
   dealii::Tensor<1, 3> total_force_on_fluid(const VectorType &solution) const;

@@ -40,6 +40,7 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -105,6 +106,15 @@ public:
       const VectorType &solution, const dealii::AffineConstraints<double> &constraints,
       VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix)>;
   void set_point_term_assembler(PointTermAssembler f) { point_terms_ = std::move(f); }
+  /// The point terms as cell averages for the SUPG/PSPG strong momentum residual only
+  /// (doc/coupling.md, "The exchange in the strong residual"): for each locally owned
+  /// cell with particles, @p cells its global active cell index and @p values (dim + 1
+  /// per cell) beta_K = sum_p beta_p / |K| (kg/m^3/s) and g_K = sum_p g_p / |K| (N/m^3),
+  /// the strong residual then holding (beta_K u - g_K) / rho_f. Cells not listed: zero.
+  /// Kept until the next call.
+  void
+  set_strong_residual_exchange(const std::vector<dealii::types::global_cell_index> &cells,
+                               const std::vector<double> &values);
   /// Velocity, pressure gradient (Pa/m) and vorticity at @p unit_points of a locally
   /// owned @p cell (of the triangulation). In 2D the vorticity is (0, 0)-padded: its
   /// scalar value is in component 0. It builds an FEValues for the given points: call it
@@ -193,7 +203,9 @@ private:
   bool eps_external_ = false; // eps comes from set_void_fraction(), not the function
   bool matrix_valid_ = false;
   bool have_force_ = false, have_beta_ = false;
-  PointTermAssembler point_terms_; // the coupling's, see set_point_term_assembler()
+  PointTermAssembler point_terms_;    // the coupling's, see set_point_term_assembler()
+  std::vector<double> cell_exchange_; // [owned cell][dim + 1], set_strong_residual_exchange
+  std::unordered_map<dealii::types::global_cell_index, unsigned int> owned_cell_position_;
 
   std::shared_ptr<dealii::Function<dim>> source_, eps_function_, beta_function_,
       initial_function_;

@@ -46,6 +46,11 @@ public:
     const dealii::Function<dim> *beta_function = nullptr; ///< beta(x)
     const VectorType *force = nullptr;                    ///< explicit force (N/m^3)
     const dealii::Function<dim> *source = nullptr;        ///< dim+1: momentum, mass source
+    /// Cell averages of the CFD-DEM point terms, [owned cell (reinit's order)][dim + 1]:
+    /// beta_K (kg/m^3/s) and g_K (N/m^3), so that the strong momentum residual of
+    /// SUPG/PSPG holds (beta_K u - g_K) / rho_f. Only the strong residual sees them (the
+    /// Galerkin part of the exchange is the point terms themselves); null: none.
+    const double *cell_exchange = nullptr;
     /// The velocity of tau and gamma (the Jacobian holds them frozen); null: the iterate.
     /// The Jacobian test (tests/fluid/test_jacobian.cc) fixes it to compare the Jacobian
     /// with finite differences of the residual.
@@ -78,6 +83,13 @@ public:
                 dealii::TrilinosWrappers::SparseMatrix *schur,
                 const dealii::AffineConstraints<double> *schur_constraints);
 
+  /// The global active cell index of each locally owned cell, in the order of
+  /// Input::cell_exchange.
+  const std::vector<dealii::types::global_cell_index> &owned_cells() const
+  {
+    return owned_cells_;
+  }
+
 private:
   void cell_kernel(unsigned int cell, const Input &in, bool matrix, bool schur);
   void scatter_slow(unsigned int cell, bool matrix, VectorType &residual,
@@ -85,12 +97,13 @@ private:
 
   const dealii::AffineConstraints<double> *constraints_ = nullptr;
   unsigned int n_ = 0, nq_ = 0, nd_ = 0, n_cells_ = 0;
-  std::vector<double> shape_;              ///< N_s at q: [q][s] (the same on every cell)
-  std::vector<double> grad_;               ///< [cell][q][d][s]
-  std::vector<double> lap_;                ///< [cell][q][s]
-  std::vector<double> jxw_;                ///< [cell][q]
-  std::vector<double> h_;                  ///< [cell], the equivalent diameter
-  std::vector<dealii::Point<dim>> points_; ///< [cell][q]
+  std::vector<double> shape_; ///< N_s at q: [q][s] (the same on every cell)
+  std::vector<double> grad_;  ///< [cell][q][d][s]
+  std::vector<double> lap_;   ///< [cell][q][s]
+  std::vector<double> jxw_;   ///< [cell][q]
+  std::vector<double> h_;     ///< [cell], the equivalent diameter
+  std::vector<dealii::types::global_cell_index> owned_cells_; ///< [cell]
+  std::vector<dealii::Point<dim>> points_;                    ///< [cell][q]
   std::vector<int> sol_lid_;   ///< [cell][c * n + s], in the ghosted system vectors
   std::vector<int> eps_lid_;   ///< [cell][s]
   std::vector<int> force_lid_; ///< [cell][c * n + s]
