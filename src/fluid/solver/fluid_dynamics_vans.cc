@@ -510,6 +510,10 @@ void FluidDynamicsVANS<dim>::set_strong_residual_exchange(
     for (unsigned int c = 0; c < owned.size(); ++c)
       owned_cell_position_[owned[c]] = c;
   cell_exchange_.assign(owned.size() * (dim + 1), 0.);
+  // New point terms (a new coupling step): a Jacobian kept by the inexact Newton holds the
+  // old ones (B_K and beta_K), and with it the residual falls only 10-100x per iteration
+  // (doc/coupling.md, "Timing"); the next solve assembles a new one.
+  matrix_valid_ = false;
   for (std::size_t k = 0; k < cells.size(); ++k)
   {
     const auto it = owned_cell_position_.find(cells[k]);
@@ -539,6 +543,13 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
     source_->set_time(time_);
   in.source = source_.get();
   in.cell_exchange = cell_exchange_.empty() ? nullptr : cell_exchange_.data();
+  // With the CFD-DEM exchange, tau and gamma are taken at u_n: the Jacobian holds them
+  // frozen, and at the iterate (gamma = nu + h |u| is 1000 nu in the bed) the neglected
+  // derivative cost a 10-20x Newton step; at u_n the Jacobian is exact
+  // (tests/fluid/test_jacobian.cc) and the residual falls by the GMRES tolerance per
+  // iteration (doc/coupling.md, "Timing").
+  if (transient && !cell_exchange_.empty())
+    in.stabilization_velocity = &old_solutions_[0];
   in.bdf_order = bdf_order_;
   in.alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
   in.inverse_dt = transient ? 1. / dt_ : 0.;

@@ -111,7 +111,8 @@ public:
   /// cell with particles, @p cells its global active cell index and @p values (dim + 1
   /// per cell) beta_K = sum_p beta_p / |K| (kg/m^3/s) and g_K = sum_p g_p / |K| (N/m^3),
   /// the strong residual then holding (beta_K u - g_K) / rho_f. Cells not listed: zero.
-  /// Kept until the next call.
+  /// Kept until the next call; a Jacobian kept by the inexact Newton is rebuilt at the
+  /// next solve (it holds the old point terms).
   void
   set_strong_residual_exchange(const std::vector<dealii::types::global_cell_index> &cells,
                                const std::vector<double> &values);
