@@ -500,6 +500,31 @@ void FluidDynamicsVANS<dim>::set_particle_fluid_force(const VectorType &force,
 }
 
 template <int dim>
+void FluidDynamicsVANS<dim>::set_strong_residual_exchange(
+    const std::vector<types::global_cell_index> &cells, const std::vector<double> &values)
+{
+  AssertThrow(values.size() == cells.size() * (dim + 1),
+              ExcMessage("set_strong_residual_exchange: dim + 1 values per cell"));
+  const auto &owned = assembler_.owned_cells();
+  if (owned_cell_position_.empty())
+    for (unsigned int c = 0; c < owned.size(); ++c)
+      owned_cell_position_[owned[c]] = c;
+  cell_exchange_.assign(owned.size() * (dim + 1), 0.);
+  // New point terms (a new coupling step): a Jacobian kept by the inexact Newton holds the
+  // old ones (B_K and beta_K), and with it the residual falls only 10-100x per iteration
+  // (doc/coupling.md, "Timing"); the next solve assembles a new one.
+  matrix_valid_ = false;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    const auto it = owned_cell_position_.find(cells[k]);
+    AssertThrow(it != owned_cell_position_.end(),
+                ExcMessage("set_strong_residual_exchange: a cell that is not owned here"));
+    std::copy(values.begin() + k * (dim + 1), values.begin() + (k + 1) * (dim + 1),
+              cell_exchange_.begin() + static_cast<std::size_t>(it->second) * (dim + 1));
+  }
+}
+
+template <int dim>
 void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
 {
   TimerOutput::Scope scope(*timer_,
@@ -517,6 +542,14 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   if (source_)
     source_->set_time(time_);
   in.source = source_.get();
+  in.cell_exchange = cell_exchange_.empty() ? nullptr : cell_exchange_.data();
+  // With the CFD-DEM exchange, tau and gamma are taken at u_n: the Jacobian holds them
+  // frozen, and at the iterate (gamma = nu + h |u| is 1000 nu in the bed) the neglected
+  // derivative cost a 10-20x Newton step; at u_n the Jacobian is exact
+  // (tests/fluid/test_jacobian.cc) and the residual falls by the GMRES tolerance per
+  // iteration (doc/coupling.md, "Timing").
+  if (transient && !cell_exchange_.empty())
+    in.stabilization_velocity = &old_solutions_[0];
   in.bdf_order = bdf_order_;
   in.alpha = bdf_coefficients(bdf_order_, dt_, dt_old_);
   in.inverse_dt = transient ? 1. / dt_ : 0.;
