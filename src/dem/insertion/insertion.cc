@@ -229,10 +229,25 @@ double type_diameter(const LagrangianPhysicalProperties &props, int t)
   return pt.size_distribution == "normal" ? pt.average_diameter : pt.diameter;
 }
 
-/// A listed or file-inserted particle outside the mesh, or two that overlap, would be
-/// removed or blown apart at the first step: input errors naming the particle.
-void check_initial_positions(const std::vector<NewParticle> &ps, const WallSet &walls,
-                             const std::string &key, const std::string &prm_file)
+/// Contacts of a fixed particle set at t = 0 (a packed bed read from a file).
+struct InitialContacts
+{
+  unsigned long pairs = 0; ///< pairs that overlap, within the limit
+  double max_fraction = 0; ///< the largest overlap / smaller diameter among them
+};
+
+/// An overlap deeper than this fraction of the smaller diameter is refused: a packed
+/// bed's contacts under its weight overlap by a few per cent (the shared settled bed of
+/// benchmarks/dem-settled-bed: up to 3.2 %), while two particles placed one inside the
+/// other would be blown apart by the first contact force.
+constexpr double max_initial_overlap_fraction = 0.1;
+
+/// A listed or file-inserted particle outside the mesh would be removed at the first
+/// rebuild, and two that overlap deeply would be blown apart at the first step: input
+/// errors naming the particle. Shallower overlaps are contacts, counted for the log.
+InitialContacts check_initial_positions(const std::vector<NewParticle> &ps,
+                                        const WallSet &walls, const std::string &key,
+                                        const std::string &prm_file)
 {
   for (std::size_t k = 0; k < ps.size(); ++k)
     if (walls.is_outside(ps[k].x))
@@ -240,6 +255,9 @@ void check_initial_positions(const std::vector<NewParticle> &ps, const WallSet &
                               "particle " + std::to_string(k) + " (counting from 0) at " +
                                   position(ps[k].x) + " is outside the mesh",
                               "positions inside the mesh");
+  InitialContacts contacts;
+  const std::string limit =
+      std::to_string(static_cast<int>(100 * max_initial_overlap_fraction)) + " %";
   // Pairs by cell binning: cells of the largest diameter, each particle against the
   // particles of its own and the 26 neighbouring cells.
   double dmax = 0;
@@ -271,17 +289,27 @@ void check_initial_positions(const std::vector<NewParticle> &ps, const WallSet &
               continue;
             const double gap =
                 norm(ps[k].x - ps[m].x) - 0.5 * (ps[k].diameter + ps[m].diameter);
-            if (gap < 0)
-              core::throw_input_error(prm_file, key,
-                                      "particles " + std::to_string(k) + " at " +
-                                          position(ps[k].x) + " and " + std::to_string(m) +
-                                          " at " + position(ps[m].x) +
-                                          " (counting from 0) overlap by " +
-                                          std::to_string(-gap) + " m at t = 0",
-                                      "particles that do not overlap");
+            if (gap >= 0)
+              continue;
+            const double fraction = -gap / std::min(ps[k].diameter, ps[m].diameter);
+            if (fraction <= max_initial_overlap_fraction)
+            {
+              ++contacts.pairs;
+              contacts.max_fraction = std::max(contacts.max_fraction, fraction);
+              continue;
+            }
+            core::throw_input_error(
+                prm_file, key,
+                "particles " + std::to_string(k) + " at " + position(ps[k].x) + " and " +
+                    std::to_string(m) + " at " + position(ps[m].x) +
+                    " (counting from 0) overlap by " + std::to_string(-gap) +
+                    " m at t = 0, more than " + limit + " of the smaller diameter",
+                "particles that overlap by at most " + limit +
+                    " of the smaller diameter (contacts)");
           }
         }
   }
+  return contacts;
 }
 } // namespace
 
@@ -372,11 +400,20 @@ std::unique_ptr<Insertion> create_insertion(const InsertionParameters &ins,
   }
   const auto ps = fixed_particle_set(ins, props, prm_file);
   const bool list = ins.method == "list";
-  check_initial_positions(ps, walls,
-                          list ? "insertion info/list x, list y, list z"
-                               : "insertion info/insertion file name ('" + ins.file_name +
-                                     "')",
-                          prm_file);
-  return std::make_unique<FixedSetInsertion>(ps, list ? "list" : "file " + ins.file_name);
+  const InitialContacts contacts = check_initial_positions(
+      ps, walls,
+      list ? "insertion info/list x, list y, list z"
+           : "insertion info/insertion file name ('" + ins.file_name + "')",
+      prm_file);
+  std::string label = list ? "list" : "file " + ins.file_name;
+  if (contacts.pairs > 0)
+  {
+    std::ostringstream os;
+    os << std::setprecision(3) << " (" << contacts.pairs
+       << " pairs in contact at t = 0, overlap at most " << 100 * contacts.max_fraction
+       << " % of the smaller diameter)";
+    label += os.str();
+  }
+  return std::make_unique<FixedSetInsertion>(ps, label);
 }
 } // namespace eunoe::dem

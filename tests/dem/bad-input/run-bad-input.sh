@@ -61,6 +61,17 @@ if "$exe" list_ok.prm > list_ok.stdout 2>&1 && grep -q "particles to insert  2 i
 else
   echo "FAIL the list summary"; cat list_ok.stdout; fail=1
 fi
+# Two listed particles (d = 3 mm) whose centres are 2.91 mm apart overlap by 3 % of the
+# diameter, as a packed bed's contacts do: accepted as a contact and counted in the log
+# (the 33 % overlap of list_overlap above is refused).
+contact='  set insertion method = list\n  set list x = 0.01, 0.01291\n  set list y = 0.02, 0.02\n  set list z = 0.02, 0.02'
+make_case list_contact 's|    set number                            = 10|    set number = 0|;s|  set insertion method                               = non_uniform|'"$contact"'|'
+if "$exe" list_contact.prm > list_contact.stdout 2>&1 &&
+   grep -q "1 pairs in contact at t = 0, overlap at most 3 % of the smaller diameter" list_contact.stdout; then
+  echo "ok   two listed particles overlapping by 3 % of d: accepted, the log counts the contact"
+else
+  echo "FAIL the 3 % contact overlap"; cat list_contact.stdout; fail=1
+fi
 "$exe" no-such-file.prm > missing.stdout 2> missing.stderr
 rc=$?
 if [ $rc -eq 2 ] && grep -q "no-such-file.prm" missing.stderr; then
