@@ -17,16 +17,13 @@ void VoidFractionCouplingParameters::declare_parameters(dealii::ParameterHandler
   prm.declare_entry(
       "dem file name", "dem", Patterns::Anything(),
       "prefix of the DEM checkpoint: <output path><dem file name>.checkpoint");
-  // Two names for one quantity: Lethe 2023 reads L^2 (m^2), today's Lethe L (m).
-  // TODO(parameter aliases): when src/core/parameter_file.* provides a general alias
-  // mechanism, declare the length as an alias of the factor there. Until then both keys
-  // are declared here with an impossible default (-1: not set) and a file may set one.
-  prm.declare_entry("l2 smoothing factor", "-1", Patterns::Double(),
-                    "L^2 (m^2) of the smoothed L2 projection of the PCM void fraction "
-                    "(thesis Eq. 6.40; the thesis uses L = 2 d_p); not set: 0");
-  prm.declare_entry("l2 smoothing length", "-1", Patterns::Double(),
-                    "L (m), today's Lethe name: the same as l2 smoothing factor = L^2; "
-                    "set at most one of the two");
+  // Today's Lethe reads L (m); a 2023 file's 'l2 smoothing factor' (L^2, m^2) becomes
+  // this key through the alias table (src/core/lethe_parameter_syntax.cc: square root),
+  // and a file that sets both is an input error there.
+  prm.declare_entry("l2 smoothing length", "0", Patterns::Double(),
+                    "L (m) of the smoothed L2 projection of the PCM void fraction (thesis "
+                    "Eq. 6.40, MODELS.md; the thesis uses L = 2 d_p); Lethe 2023's "
+                    "'l2 smoothing factor' is L^2 (m^2)");
   prm.declare_entry("bound void fraction", "false", Patterns::Bool(),
                     "clip the projected void fraction to [l2 lower bound, l2 upper bound] "
                     "(breaks the conservation of the solid volume: the change is logged)");
@@ -42,7 +39,6 @@ void VoidFractionCouplingParameters::parse_parameters(dealii::ParameterHandler &
   mode = prm.get("mode");
   read_dem = prm.get_bool("read dem");
   dem_file_name = prm.get("dem file name");
-  const double factor = prm.get_double("l2 smoothing factor");
   const double length = prm.get_double("l2 smoothing length");
   bound_void_fraction = prm.get_bool("bound void fraction");
   lower_bound = prm.get_double("l2 lower bound");
@@ -51,19 +47,10 @@ void VoidFractionCouplingParameters::parse_parameters(dealii::ParameterHandler &
   if (mode != "pcm")
     core::throw_input_error(file, "void fraction/mode",
                             "'" + mode + "' is not built in the coupling", "pcm");
-  // -1 is the 'not set' default; any other negative value is an error.
-  if (factor != -1 && length != -1)
-    core::throw_input_error(file, "void fraction/l2 smoothing length",
-                            "both 'l2 smoothing factor' (L^2) and 'l2 smoothing length' "
-                            "(L) are set",
-                            "one of the two");
-  if (factor != -1 && factor < 0)
-    core::throw_input_error(file, "void fraction/l2 smoothing factor",
-                            "negative value " + std::to_string(factor), ">= 0 (m^2)");
-  if (length != -1 && length < 0)
+  if (length < 0)
     core::throw_input_error(file, "void fraction/l2 smoothing length",
                             "negative value " + std::to_string(length), ">= 0 (m)");
-  smoothing_factor = factor != -1 ? factor : (length != -1 ? length * length : 0.0);
+  smoothing_factor = length * length;
   if (bound_void_fraction && !(lower_bound < upper_bound))
     core::throw_input_error(file, "void fraction/l2 lower bound",
                             "the lower bound is not below the upper bound",

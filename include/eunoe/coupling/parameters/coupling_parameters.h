@@ -7,8 +7,8 @@
 //     mode = pcm                        (the only particle mode built)
 //     read dem, dem file name           start from the DEM checkpoint
 //                                       <output path><dem file name>.checkpoint
-//     l2 smoothing factor (m^2) = L^2   Lethe 2023 (thesis Eq. 6.40)
-//     l2 smoothing length (m)   = L     today's Lethe; a file may set one of the two
+//     l2 smoothing length (m)   = L     today's Lethe (thesis Eq. 6.40); Lethe 2023's
+//                                       l2 smoothing factor (m^2) = L^2 is its alias
 //     bound void fraction, l2 lower bound, l2 upper bound
 //   end
 //   subsection cfd-dem
