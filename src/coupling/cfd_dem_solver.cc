@@ -387,6 +387,7 @@ void CFDDEMSolver::run()
   const auto start = Clock::now();
   const double t0 = time();
   unsigned int steps = 0;
+  double newton_total = 0, linear_total = 0;
   const std::string series = sc.output_path + sc.output_name + "_time_series.csv";
   if (rank == 0)
   {
@@ -409,6 +410,9 @@ void CFDDEMSolver::run()
   {
     step();
     ++steps;
+    newton_total += fluid->last_newton_iterations();
+    linear_total += fluid->last_linear_iterations();
+    auto t_out = Clock::now();
     {
       const auto profile = fluid->axial_pressure();
       const double dp =
@@ -426,6 +430,7 @@ void CFDDEMSolver::run()
     if (fluid_prm.restart.checkpoint &&
         fluid->step_number() % fluid_prm.restart.frequency == 0)
       write_checkpoint();
+    timing.output += seconds_since(t_out);
     const double wall = seconds_since(start);
     const double simulated = time() - t0;
     const unsigned long n = dem->n_global_particles();
@@ -446,7 +451,24 @@ void CFDDEMSolver::run()
     std::cout << "Time per fluid step (s, rank 0): DEM " << timing.dem / s << ", locate "
               << timing.locate / s << ", void fraction " << timing.void_fraction / s
               << ", exchange " << timing.exchange / s << ", fluid " << timing.fluid / s
-              << ", forces " << timing.forces / s << std::endl;
+              << ", forces " << timing.forces / s << ", output " << timing.output / s
+              << std::endl;
+    const auto [setups, reuses] = fluid->preconditioner_counts();
+    std::cout << "Fluid solver per step: " << newton_total / s << " Newton, "
+              << linear_total / s << " GMRES iterations; " << setups
+              << " preconditioner set-up(s), " << reuses
+              << " new Jacobian(s) kept an older one (linear solver/reuse preconditioner)"
+              << std::endl;
+  }
+  // The DEM's and the fluid's own sections (subsection timer, type end or iteration).
+  if (fluid_prm.timer.type != "none")
+  {
+    if (rank == 0)
+      std::cout << "DEM sections:" << std::endl;
+    dem->print_timer_summary();
+    if (rank == 0)
+      std::cout << "Fluid sections:" << std::endl;
+    fluid->print_timer_summary();
   }
 }
 

@@ -33,7 +33,8 @@ namespace eunoe::coupling
 /// Wall time (s) of the parts of the fluid steps so far (summed over steps; rank 0).
 struct CouplingTimes
 {
-  double dem = 0, locate = 0, void_fraction = 0, exchange = 0, fluid = 0, forces = 0;
+  double dem = 0, locate = 0, void_fraction = 0, exchange = 0, fluid = 0, forces = 0,
+         output = 0;
 };
 
 /// Momentum balance of the last fluid step (N): the total exchange force the fluid

@@ -70,6 +70,14 @@ public:
   unsigned long wall_contact_count() const;
   double rayleigh_time_step() const;
   unsigned long rebuilds() const { return n_rebuilds; }
+  /// The wall times of the step's sections (contact search, contact forces,
+  /// integration, ...) on rank 0, when subsection timer asks for them: for a driver
+  /// that calls advance() instead of run().
+  void print_timer_summary() const
+  {
+    if (timer)
+      timer->print_summary();
+  }
   /// Writes a checkpoint now (after a rebuild, see checkpoint.h).
   void checkpoint();
 

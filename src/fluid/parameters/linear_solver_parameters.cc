@@ -36,6 +36,16 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
                     "ILU smoother sweeps");
   prm.declare_entry("amg smoother overlap", "1", Patterns::Integer(0),
                     "overlap of the smoother between ranks");
+  // Eunoe's own keys (Lethe has none of this name): the set-up of ILU(k) + AMG costs
+  // as much as 15-20 GMRES iterations, and a coupled run assembles a new Jacobian at
+  // every coupling step (doc/fluid.md, "Preconditioner reuse").
+  prm.declare_entry("reuse preconditioner", "true", Patterns::Bool(),
+                    "a new Jacobian keeps the preconditioner of an older one while GMRES "
+                    "converges fast with it; false: a new preconditioner per Jacobian");
+  prm.declare_entry("preconditioner refresh ratio", "2", Patterns::Double(1),
+                    "with reuse preconditioner: the next Jacobian gets a new "
+                    "preconditioner once a solve needed more than this times the "
+                    "iterations of the first solve after the last set-up (at least 5)");
   prm.declare_entry("verbosity", "quiet", Patterns::Selection("quiet|verbose"),
                     "verbose prints the GMRES iterations of each solve");
   prm.leave_subsection();
@@ -62,6 +72,8 @@ void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
   amg_smoother_sweeps = prm.get_integer("amg smoother sweeps");
   amg_smoother_overlap = prm.get_integer("amg smoother overlap");
   verbose = prm.get("verbosity") == "verbose";
+  reuse_preconditioner = prm.get_bool("reuse preconditioner");
+  preconditioner_refresh_ratio = prm.get_double("preconditioner refresh ratio");
   prm.leave_subsection();
   prm.leave_subsection();
 }

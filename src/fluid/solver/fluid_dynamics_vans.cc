@@ -625,12 +625,16 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
   {
     TrilinosWrappers::SolverDirect solver(control);
     solver.solve(system_matrix_, newton_update_, system_rhs_);
+    zero_constraints_.distribute(newton_update_);
+    return control.last_step();
   }
-  else if (use_schur_)
+  // Builds (or, for schur, recomputes on the kept symbolic data) the preconditioner of
+  // the present Jacobian.
+  const auto setup_preconditioner = [&]
   {
-    if (!schur_preconditioner_ || new_matrix)
+    TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
+    if (use_schur_)
     {
-      TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
       if (!schur_preconditioner_)
       {
         const auto amg = amg_data(true);
@@ -650,49 +654,97 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
       else
         schur_preconditioner_->recompute();
     }
-    // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
-    // application of the preconditioner at the end of each solve.
-    SolverFGMRES<VectorType> solver(
-        control, typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
-    solve_or_stop(
-        [&] {
-          solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
-        });
-  }
-  else
-  {
-    if (new_matrix || !preconditioner_)
+    else if (ls.preconditioner == "amg")
     {
-      TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
-      if (ls.preconditioner == "amg")
-      {
-        auto data = amg_data(false);
-        data.smoother_overlap = ls.amg_smoother_overlap;
-        data.smoother_type = "ILU";
-        data.coarse_type = "ILU";
-        std::vector<std::vector<bool>> modes;
-        DoFTools::extract_constant_modes(dof_handler_, ComponentMask(dim + 1, true), modes);
-        data.constant_modes = modes;
-        auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        amg->initialize(system_matrix_, data);
-        preconditioner_ = std::move(amg);
-      }
-      else
-      {
-        auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-        ilu->initialize(system_matrix_, TrilinosWrappers::PreconditionILU::AdditionalData(
-                                            ls.ilu_fill, ls.ilu_absolute_tolerance,
-                                            ls.ilu_relative_tolerance, 0));
-        preconditioner_ = std::move(ilu);
-      }
+      auto data = amg_data(false);
+      data.smoother_overlap = ls.amg_smoother_overlap;
+      data.smoother_type = "ILU";
+      data.coarse_type = "ILU";
+      std::vector<std::vector<bool>> modes;
+      DoFTools::extract_constant_modes(dof_handler_, ComponentMask(dim + 1, true), modes);
+      data.constant_modes = modes;
+      auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+      amg->initialize(system_matrix_, data);
+      preconditioner_ = std::move(amg);
     }
-    TrilinosWrappers::SolverGMRES solver(
-        control,
-        TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
-    solve_or_stop(
-        [&]
-        { solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_); });
+    else
+    {
+      auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+      ilu->initialize(system_matrix_, TrilinosWrappers::PreconditionILU::AdditionalData(
+                                          ls.ilu_fill, ls.ilu_absolute_tolerance,
+                                          ls.ilu_relative_tolerance, 0));
+      preconditioner_ = std::move(ilu);
+    }
+  };
+  const auto solve = [&]
+  {
+    newton_update_ = 0;
+    if (use_schur_)
+    {
+      // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
+      // application of the preconditioner at the end of each solve.
+      SolverFGMRES<VectorType> solver(
+          control,
+          typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
+      solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
+    }
+    else
+    {
+      TrilinosWrappers::SolverGMRES solver(
+          control,
+          TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
+      solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_);
+    }
+  };
+  // Preconditioner reuse (linear solver/reuse preconditioner; doc/fluid.md): a new
+  // Jacobian keeps the preconditioner of an older one while GMRES needs no more than
+  // `preconditioner refresh ratio` times the iterations of the first solve after that
+  // preconditioner was built. In a coupled run each coupling step brings a new
+  // Jacobian (new point terms), whose ILU(1) + AMG set-up cost as much as 15-20 GMRES
+  // iterations, while the matrix changes little from one fluid step to the next.
+  const bool have_preconditioner =
+      use_schur_ ? schur_preconditioner_ != nullptr : preconditioner_ != nullptr;
+  bool fresh = false;
+  if (!have_preconditioner ||
+      (new_matrix && (!ls.reuse_preconditioner || refresh_preconditioner_)))
+  {
+    setup_preconditioner();
+    fresh = true;
+    preconditioner_stale_ = false;
+    ++preconditioner_setups_;
   }
+  else if (new_matrix)
+  {
+    preconditioner_stale_ = true;
+    ++preconditioner_reuses_;
+  }
+  if (!fresh && preconditioner_stale_)
+  {
+    try
+    {
+      solve();
+    }
+    catch (const SolverControl::NoConvergence &)
+    {
+      // A kept preconditioner that no longer serves: build one for this matrix and
+      // solve again before calling it a failure.
+      setup_preconditioner();
+      fresh = true;
+      preconditioner_stale_ = false;
+      ++preconditioner_setups_;
+    }
+  }
+  else if (!fresh)
+    solve_or_stop(solve);
+  if (fresh)
+  {
+    solve_or_stop(solve);
+    reference_iterations_ = control.last_step();
+  }
+  // GMRES counts of a few iterations are set by the tolerance floor (minimum residual)
+  // rather than the preconditioner: the reference is taken as at least 5.
+  refresh_preconditioner_ = control.last_step() > ls.preconditioner_refresh_ratio *
+                                                      std::max(5u, reference_iterations_);
   if (ls.verbose)
     pcout_ << "    linear solver: " << control.last_step() << " iterations, residual "
            << control.last_value() << std::endl;

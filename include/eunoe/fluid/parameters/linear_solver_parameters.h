@@ -26,6 +26,10 @@ struct LinearSolverParameters
   unsigned int amg_smoother_sweeps = 2;
   unsigned int amg_smoother_overlap = 1;
   bool verbose = false;
+  /// A new Jacobian keeps the preconditioner of an older one until GMRES needs more than
+  /// preconditioner_refresh_ratio times the iterations of the first solve after its set-up.
+  bool reuse_preconditioner = true;
+  double preconditioner_refresh_ratio = 2.0;
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm, const std::string &file);

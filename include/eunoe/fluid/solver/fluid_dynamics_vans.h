@@ -147,6 +147,15 @@ public:
   /// The axial pressure profile (Pa) at the present time.
   std::vector<std::pair<double, double>> axial_pressure() const;
   unsigned int last_newton_iterations() const { return last_newton_; }
+  /// Preconditioner set-ups so far, and new Jacobians that kept an older preconditioner
+  /// (linear solver/reuse preconditioner).
+  std::pair<unsigned long, unsigned long> preconditioner_counts() const
+  {
+    return {preconditioner_setups_, preconditioner_reuses_};
+  }
+  /// The wall times of the solver's sections (assembly, preconditioner set-up, linear
+  /// solve, ...) since setup(), on the log's stream: for a driver's `timer/type = end`.
+  void print_timer_summary() const { timer_->print_summary(); }
   unsigned int last_linear_iterations() const { return last_linear_; }
   double last_residual() const { return last_residual_; }
   dealii::types::global_dof_index n_dofs() const { return dof_handler_.n_dofs(); }
@@ -203,6 +212,13 @@ private:
   bool eps_pending_ = false;
   bool eps_external_ = false; // eps comes from set_void_fraction(), not the function
   bool matrix_valid_ = false;
+  // Preconditioner reuse across Jacobians (solve_linear): the GMRES iterations of the
+  // first solve after the last set-up, whether the next Jacobian gets a new one,
+  // whether the present one was built for an older Jacobian, and the counts of
+  // set-ups and of Jacobians that kept an older preconditioner.
+  unsigned int reference_iterations_ = 0;
+  bool refresh_preconditioner_ = false, preconditioner_stale_ = false;
+  unsigned long preconditioner_setups_ = 0, preconditioner_reuses_ = 0;
   bool have_force_ = false, have_beta_ = false;
   PointTermAssembler point_terms_;    // the coupling's, see set_point_term_assembler()
   std::vector<double> cell_exchange_; // [owned cell][dim + 1], set_strong_residual_exchange
