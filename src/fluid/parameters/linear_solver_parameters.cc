@@ -22,7 +22,13 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
                     "stop when the residual fell by this factor...");
   prm.declare_entry("minimum residual", "1e-12", Patterns::Double(0),
                     "...or is below this");
-  prm.declare_entry("ilu preconditioner fill", "0", Patterns::Integer(0), "ILU(k) fill");
+  prm.declare_entry("ilu preconditioner fill", "0", Patterns::Integer(0),
+                    "ILU(k) fill of preconditioner = ilu (Lethe's key; schur has its own)");
+  // Eunoe's own key. Inside schur the ILU only has to invert the velocity block, which the
+  // mass term dominates: on the coupled benchmark ILU(1) took as many GMRES iterations as
+  // ILU(0) at 1.6 times the cost per iteration (doc/fluid.md).
+  prm.declare_entry("schur ilu fill", "0", Patterns::Integer(0),
+                    "ILU(k) fill of the schur preconditioner's velocity-block ILU");
   prm.declare_entry("ilu preconditioner absolute tolerance", "1e-12", Patterns::Double(0),
                     "added to the diagonal before factorising");
   prm.declare_entry("ilu preconditioner relative tolerance", "1.00", Patterns::Double(0),
@@ -64,6 +70,7 @@ void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
   relative_residual = prm.get_double("relative residual");
   minimum_residual = prm.get_double("minimum residual");
   ilu_fill = prm.get_integer("ilu preconditioner fill");
+  schur_ilu_fill = prm.get_integer("schur ilu fill");
   ilu_absolute_tolerance = prm.get_double("ilu preconditioner absolute tolerance");
   ilu_relative_tolerance = prm.get_double("ilu preconditioner relative tolerance");
   amg_aggregation_threshold = prm.get_double("amg aggregation threshold");

@@ -472,6 +472,12 @@ void FluidDynamicsVANS<dim>::setup()
          << (prm_.vans.model == VANSModel::model_a ? "VANS model A" : "VANS model B")
          << (prm_.vans.grad_div ? ", grad-div" : "") << ", "
          << Utilities::MPI::n_mpi_processes(comm_) << " rank(s)" << std::endl;
+  const auto &ls = prm_.linear_solver;
+  if (use_schur_ && ls.ilu_fill != ls.schur_ilu_fill)
+    pcout_ << "  linear solver: schur factorises its velocity block with ILU("
+           << ls.schur_ilu_fill
+           << ") (schur ilu fill); ilu preconditioner fill = " << ls.ilu_fill
+           << " applies to preconditioner = ilu" << std::endl;
 }
 
 template <int dim>
@@ -639,7 +645,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
       {
         const auto amg = amg_data(true);
         BlockSchurPreconditioner::ILUData ilu;
-        ilu.fill = ls.ilu_fill;
+        ilu.fill = ls.schur_ilu_fill;
         ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
         ilu.relative_tolerance = ls.ilu_relative_tolerance;
         schur_preconditioner_ = std::make_unique<BlockSchurPreconditioner>();

@@ -18,6 +18,9 @@ struct LinearSolverParameters
   double relative_residual = 1e-3;
   double minimum_residual = 1e-12;
   unsigned int ilu_fill = 0;
+  /// ILU(k) fill of the schur preconditioner's velocity-block factorisation (its own key:
+  /// `ilu_fill` is Lethe's, for the ILU of the whole Jacobian).
+  unsigned int schur_ilu_fill = 0;
   double ilu_absolute_tolerance = 1e-12;
   double ilu_relative_tolerance = 1.0;
   double amg_aggregation_threshold = 1e-14;
