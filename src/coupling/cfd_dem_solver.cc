@@ -135,6 +135,27 @@ void CFDDEMSolver::setup()
   eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
   exchange.reinit(table, rho_f, comm);
   solid.assign(table.n_cells(), 0.0);
+  {
+    // The column: its cross-section (volume over length along the stations' axis x,
+    // exact for a prism such as the box or the polygonal Q1 cylinder), its floor along
+    // -g, and whether -g lies along x (the pressure-slope voidage needs it).
+    const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
+    double volume = 0, lo = std::numeric_limits<double>::max(), hi = -lo, low = lo;
+    for (unsigned int c = 0; c < table.n_cells(); ++c)
+    {
+      volume += table.volume(c);
+      for (unsigned int v = 0; v < 8; ++v)
+      {
+        const Point<3> &x = table.vertex(c, v);
+        lo = std::min(lo, x[0]);
+        hi = std::max(hi, x[0]);
+        low = std::min(low, x * up);
+      }
+    }
+    area = volume / (hi - lo);
+    floor_height = low;
+    up_along_axis = std::abs(up[0]) > 1 - 1e-9 ? (up[0] > 0 ? 1 : -1) : 0;
+  }
   fluid->set_point_term_assembler(
       [this](const auto &u, const auto &constraints, auto &rhs, auto *matrix)
       { exchange.assemble(u, constraints, rhs, matrix); });
@@ -392,7 +413,8 @@ void CFDDEMSolver::run()
   {
     // A restart keeps the rows up to the checkpoint's time (a run that went on past its
     // last checkpoint wrote more), so the file reads as that of the uninterrupted run.
-    std::string kept = "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J\n";
+    std::string kept =
+        "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J,bed_voidage\n";
     std::ifstream in(series);
     if (fluid->restarted() && in)
     {
@@ -410,16 +432,13 @@ void CFDDEMSolver::run()
     step();
     ++steps;
     {
-      const auto profile = fluid->axial_pressure();
-      const double dp =
-          profile.empty() ? 0.0 : profile.front().second - profile.back().second;
-      const double height = bed_height();
+      const BedState bed = bed_state();
       const unsigned long n = dem->n_global_particles();
       const double ke = dem->kinetic_energy();
       if (rank == 0)
         std::ofstream(series, std::ios::app)
-            << std::setprecision(10) << time() << ',' << dp << ',' << height << ',' << n
-            << ',' << ke << '\n';
+            << std::setprecision(10) << time() << ',' << bed.pressure_drop << ','
+            << bed.height << ',' << n << ',' << ke << ',' << bed.slope.voidage << '\n';
     }
     if (sc.output_frequency > 0 && fluid->step_number() % sc.output_frequency == 0)
       fluid->output_results();
@@ -450,21 +469,62 @@ void CFDDEMSolver::run()
   }
 }
 
-double CFDDEMSolver::bed_height() const
+double CFDDEMSolver::bed_bottom(const double mean_height) const
 {
-  // Along -g: from the lowest particle's bottom to the highest particle's top.
+  // A floating wall across -g holds the bed (thesis Appendix B.1-B.2: the distributor at
+  // x = -0.45 m, the fluid flowing through it); without one the bed rests on the mesh's
+  // floor. The mesh's floor, not the lowest particle's surface: in a fluidized bed no
+  // particle need touch the bottom at a given instant.
+  const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
+  double bottom = floor_height;
+  for (const auto &w : dem_prm.floating_walls.walls)
+  {
+    const double n_up = w.normal[0] * up[0] + w.normal[1] * up[1] + w.normal[2] * up[2];
+    const double h = w.point[0] * up[0] + w.point[1] * up[1] + w.point[2] * up[2];
+    const double t = time();
+    if (t >= w.start_time && t <= w.end_time && std::abs(n_up) > 1 - 1e-9 &&
+        h < mean_height && h > bottom)
+      bottom = h;
+  }
+  return bottom;
+}
+
+BedState CFDDEMSolver::bed_state() const
+{
+  BedState b;
+  const auto profile = fluid->axial_pressure();
+  b.pressure_drop = profile.empty() ? 0.0 : profile.front().second - profile.back().second;
+  // Along -g: the mean centre height, the particles' buoyant weight and mean density.
   const auto &p = dem->particles();
   const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
-  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  double sums[4] = {0, 0, 0, 0}; // sum h, sum m, sum V, count
   for (unsigned int k = 0; k < p.n_owned; ++k)
   {
-    const double h = p.x[k].x * up[0] + p.x[k].y * up[1] + p.x[k].z * up[2];
-    lo = std::min(lo, h - p.radius[k]);
-    hi = std::max(hi, h + p.radius[k]);
+    sums[0] += p.x[k].x * up[0] + p.x[k].y * up[1] + p.x[k].z * up[2];
+    sums[1] += p.mass[k];
+    sums[2] += 4.0 / 3.0 * M_PI * p.radius[k] * p.radius[k] * p.radius[k];
+    sums[3] += 1;
   }
-  lo = dealii::Utilities::MPI::min(lo, comm);
-  hi = dealii::Utilities::MPI::max(hi, comm);
-  return hi > lo ? hi - lo : 0.0;
+  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, comm);
+  if (sums[3] == 0)
+    return b;
+  const double mean_height = sums[0] / sums[3];
+  b.bottom = bed_bottom(mean_height);
+  // H = 2 (<h> - bottom): exact for a bed of uniform concentration (a liquid fluidized
+  // bed, thesis 6.6.2.2) and blind to the few particles thrown above its surface (the
+  // Python twin's bed_height(method = "mean")).
+  b.height = 2 * (mean_height - b.bottom);
+  const double g = gravity.norm();
+  // Eq. 6.35 with each particle's mass: sum (m_p - rho_f V_p) g / A.
+  b.analytic_drop = (sums[1] - rho_f * sums[2]) * g / area;
+  if (up_along_axis != 0)
+  {
+    // Eq. 6.37 with the solids' mean density sum m_p / sum V_p.
+    const double rho_p = sums[1] / sums[2];
+    b.slope = slope_voidage.fit_profile(profile, up_along_axis * b.bottom, up_along_axis,
+                                        b.analytic_drop, (rho_p - rho_f) * g);
+  }
+  return b;
 }
 
 double CFDDEMSolver::particle_volume() const

@@ -22,3 +22,5 @@ eunoe_add_test(NAME coupling_run_guards SOURCES run_guards.cc LIBRARIES ${_coupl
 if(TARGET eunoe-fluid-particles)
   add_dependencies(test_coupling_run_guards eunoe-fluid-particles)
 endif()
+eunoe_add_test(NAME coupling_pressure_slope_voidage SOURCES pressure_slope_voidage.cc
+               LIBRARIES coupling TIMEOUT 30)

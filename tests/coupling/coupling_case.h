@@ -20,6 +20,10 @@ struct BoxCase
   unsigned int refinement = 3;
   double diameter = 2e-3, particle_density = 2500;
   double gz = -9.81; ///< gravity along z (m/s^2)
+  double gx = 0;     ///< gravity along x (m/s^2)
+  double fluid_density = 1000, kinematic_viscosity = 1e-6;
+  std::string particle_properties; ///< extra lines of subsection particle type 0
+  std::string wall_properties;     ///< extra lines of lagrangian physical properties
   unsigned long number = 0;
   std::string insertion; ///< the body of subsection insertion info
   std::string cfd_dem;   ///< extra lines of subsection cfd-dem
@@ -28,6 +32,7 @@ struct BoxCase
                                     "    set type = noslip\n  end\n";
   std::string extra; ///< further sections
   double time_step = 1e-3, time_end = 1e-3;
+  double newton_tolerance = 1e-10; ///< non-linear solver tolerance
   std::string output_path = "./output/";
 };
 
@@ -47,6 +52,14 @@ inline std::string inflow_from_below(const double w)
          std::to_string(w) + "\n    end\n  end\n";
 }
 
+/// @p v with 10 significant digits (std::to_string writes 6 decimals: 8.38e-7 -> 1e-6).
+inline std::string number(const double v)
+{
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
 inline std::string case_text(const BoxCase &c)
 {
   std::string t = "set dimension = 3\n";
@@ -59,33 +72,38 @@ inline std::string case_text(const BoxCase &c)
        "\n  set grid arguments = " + c.box +
        "\n  set initial refinement = " + std::to_string(c.refinement) + "\nend\n";
   t += "subsection physical properties\n  subsection fluid 0\n"
-       "    set kinematic viscosity = 1e-6\n    set density = 1000\n  end\nend\n";
+       "    set kinematic viscosity = " +
+       number(c.kinematic_viscosity) + "\n    set density = " + number(c.fluid_density) +
+       "\n  end\nend\n";
   t += "subsection boundary conditions\n" + c.boundary_conditions + "end\n";
   t += "subsection void fraction\n  set mode = pcm\n" + c.void_fraction + "end\n";
   t += "subsection cfd-dem\n  set void fraction time derivative = false\n" + c.cfd_dem +
        "end\n";
-  t += "subsection lagrangian physical properties\n  set gx = 0\n  set gy = 0\n"
+  t += "subsection lagrangian physical properties\n  set gx = " + number(c.gx) +
+       "\n  set gy = 0\n"
        "  set gz = " +
        std::to_string(c.gz) +
        "\n  set number of particle types = 1\n  subsection particle type 0\n"
        "    set size distribution type = uniform\n    set diameter = " +
        std::to_string(c.diameter) + "\n    set number = " + std::to_string(c.number) +
-       "\n    set density particles = " + std::to_string(c.particle_density) +
-       "\n  end\nend\n";
+       "\n    set density particles = " + std::to_string(c.particle_density) + "\n" +
+       c.particle_properties + "  end\n" + c.wall_properties + "end\n";
   t += "subsection insertion info\n" + c.insertion + "end\n";
-  t += "subsection non-linear solver\n  set tolerance = 1e-10\n  set max iterations = 10\n"
+  t += "subsection non-linear solver\n  set tolerance = " + number(c.newton_tolerance) +
+       "\n  set max iterations = 10\n"
        "  set verbosity = quiet\nend\n";
   t += c.extra;
   return t;
 }
 
 /// Declares, parses @p c and returns the solver (not yet set up).
-inline std::unique_ptr<CFDDEMSolver> make_solver(const BoxCase &c, const std::string &name)
+inline std::unique_ptr<CFDDEMSolver> make_solver(const BoxCase &c, const std::string &name,
+                                                 MPI_Comm comm = MPI_COMM_WORLD)
 {
   dealii::ParameterHandler prm;
   CFDDEMSolver::declare_parameters(prm);
   core::parse_parameter_string(prm, case_text(c), name);
-  auto s = std::make_unique<CFDDEMSolver>(MPI_COMM_WORLD);
+  auto s = std::make_unique<CFDDEMSolver>(comm);
   s->parse_parameters(prm, name);
   return s;
 }

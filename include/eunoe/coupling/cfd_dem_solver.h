@@ -16,6 +16,7 @@
 #include <eunoe/coupling/exchange/replicated_vector.h>
 #include <eunoe/coupling/locate/fluid_cell_table.h>
 #include <eunoe/coupling/parameters/coupling_parameters.h>
+#include <eunoe/coupling/postprocessing/pressure_slope_voidage.h>
 #include <eunoe/coupling/void_fraction/void_fraction_projection.h>
 #include <eunoe/dem/dem_solver.h>
 #include <eunoe/fluid/parameters/fluid_parameters.h>
@@ -42,6 +43,16 @@ struct CouplingTimes
 struct MomentumBalance
 {
   dealii::Tensor<1, 3> on_fluid, on_particles;
+};
+
+/// The bed's state of the time-series CSV (one fluid step; doc/coupling.md "Output").
+struct BedState
+{
+  double pressure_drop = 0; ///< first minus last axial station (Pa)
+  double analytic_drop = 0; ///< Eq. 6.35: the buoyant weight per unit area (Pa)
+  double bottom = 0;        ///< the bed's bottom along -g (m): floating wall or mesh floor
+  double height = 0;        ///< H = 2 (<h_p> - bottom) (m)
+  PressureSlopeFit slope;   ///< the voidage of Eq. 6.37 (Appendix C.2 fit)
 };
 
 /// A coupled run stopped by a run guard (non-finite fluid solution or particle force,
@@ -85,8 +96,10 @@ public:
   const MomentumBalance &momentum_balance() const { return balance; }
   const CouplingTimes &times() const { return timing; }
   const CouplingParameters &parameters() const { return prm; }
-  /// Extent of the particles along -g, lowest bottom to highest top (m).
-  double bed_height() const;
+  /// The bed's pressure drop, height and pressure-slope voidage now (collective).
+  BedState bed_state() const;
+  /// Column cross-section (m^2): mesh volume over its length along the axis x.
+  double column_area() const { return area; }
   /// Particles' volume sum_p V_p (m^3).
   double particle_volume() const;
   /// Mean velocity of the particles (m/s) and mean void fraction at the particles.
@@ -119,6 +132,11 @@ private:
   MomentumBalance balance;
   CouplingTimes timing;
   double max_outside = 0;
+  // The column (from the cell table at set-up): cross-section, floor along -g, and
+  // whether -g lies along the axis x of the axial pressure stations (+1, -1; 0: not).
+  double area = 0, floor_height = 0;
+  int up_along_axis = 0;
+  PressureSlopeVoidage slope_voidage;
   // subsection restart: the coupled checkpoint's prefix (restart/filename; the fluid's
   // and the DEM's are set to the generation's part) and the last generation.
   std::string checkpoint_filename;
@@ -139,6 +157,9 @@ private:
   std::vector<dealii::types::global_cell_index> exchange_cells;
   std::vector<double> exchange_values;
 
+  /// The bed's bottom along -g (m): the highest active floating wall across -g below
+  /// the particles' mean height, else the mesh's floor.
+  double bed_bottom(double mean_height) const;
   void locate_particles(bool first);
   void compute_void_fraction(bool initial);
   void evaluate_and_send();
