@@ -24,3 +24,5 @@ if(TARGET eunoe-fluid-particles)
 endif()
 eunoe_add_test(NAME coupling_pressure_slope_voidage SOURCES pressure_slope_voidage.cc
                LIBRARIES coupling TIMEOUT 30)
+eunoe_add_test(NAME coupling_fluidized_bed SOURCES fluidized_bed.cc
+               LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 400)
