@@ -60,6 +60,23 @@ inline std::string number(const double v)
   return b;
 }
 
+/// Boundary conditions of a colorized box along x: inflow @p u (m/s) along x through
+/// x = min (id 0), natural outlet at x = max (id 1), slip side walls (ids 2-5).
+inline std::string inflow_along_x(const double u)
+{
+  std::string t = "  set number = 5\n"
+                  "  subsection bc 0\n    set id = 0\n    set type = function\n"
+                  "    subsection u\n      set Function expression = " +
+                  number(u) +
+                  "\n    end\n"
+                  "    subsection v\n      set Function expression = 0\n    end\n"
+                  "    subsection w\n      set Function expression = 0\n    end\n  end\n";
+  for (int id = 2; id < 6; ++id)
+    t += "  subsection bc " + std::to_string(id - 1) +
+         "\n    set id = " + std::to_string(id) + "\n    set type = slip\n  end\n";
+  return t;
+}
+
 inline std::string case_text(const BoxCase &c)
 {
   std::string t = "set dimension = 3\n";

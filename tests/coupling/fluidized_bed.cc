@@ -81,19 +81,8 @@ test::BoxCase bed_case(const Settings &s, const std::string &out)
                       "  set restitution coefficient wall = 0.2\n"
                       "  set friction coefficient wall = 0.1\n"
                       "  set rolling friction wall = 0.3\n";
-  // Inlet x = 0 (id 0), natural outlet x = 0.15 (id 1), slip side walls (ids 2-5).
-  c.boundary_conditions = "  set number = 5\n"
-                          "  subsection bc 0\n    set id = 0\n    set type = function\n"
-                          "    subsection u\n      set Function expression = " +
-                          test::number(s.U) +
-                          "\n    end\n"
-                          "    subsection v\n      set Function expression = 0\n    end\n"
-                          "    subsection w\n      set Function expression = 0\n    end\n"
-                          "  end\n";
-  for (int id = 2; id < 6; ++id)
-    c.boundary_conditions += "  subsection bc " + std::to_string(id - 1) +
-                             "\n    set id = " + std::to_string(id) +
-                             "\n    set type = slip\n  end\n";
+  // Inlet x = 0 (id 0), natural outlet x = 0.18 (id 1), slip side walls (ids 2-5).
+  c.boundary_conditions = test::inflow_along_x(s.U);
   c.cfd_dem = "  set vans model = " + s.model +
               "\n  set drag model = rong\n"
               "  set buoyancy force = true\n  set pressure force = true\n"

@@ -30,16 +30,7 @@ bool run_case(const std::string &law)
   c.gz = 0;
   c.number = 4096;
   c.particle_density = 1e7;
-  c.boundary_conditions =
-      "  set number = 5\n"
-      "  subsection bc 0\n    set id = 0\n    set type = function\n"
-      "    subsection u\n      set Function expression = 0.01\n    end\n"
-      "    subsection v\n      set Function expression = 0\n    end\n"
-      "    subsection w\n      set Function expression = 0\n    end\n  end\n";
-  for (int id = 2; id < 6; ++id)
-    c.boundary_conditions += "  subsection bc " + std::to_string(id - 1) +
-                             "\n    set id = " + std::to_string(id) +
-                             "\n    set type = slip\n  end\n";
+  c.boundary_conditions = test::inflow_along_x(0.01);
   c.cfd_dem = "  set vans model = modelA\n  set drag model = " + law +
               "\n  set coupling frequency = 1\n";
   c.void_fraction = "  set l2 smoothing factor = 1.6e-5\n";
