@@ -141,6 +141,9 @@ void CFDDEMSolver::setup()
 
   dem = std::make_unique<dem::DEMSolver>(comm);
   dem->set_parameters(dem_prm);
+  // Drag, lift, pressure, shear and buoyancy per particle, for the particle output.
+  dem->keep_fluid_force_parts();
+  fluid->set_particle_force_density([this] { return particle_force_density(); });
   // The fluid force of the last fluid step, held constant over its DEM steps.
   dem->set_external_forces(
       [](dem::ParticleStorage &p, double)
@@ -254,7 +257,7 @@ void CFDDEMSolver::compute_void_fraction(const bool initial)
 
 void CFDDEMSolver::evaluate_and_send()
 {
-  const auto &p = dem->particles();
+  auto &p = dem->coupling_particles();
   const unsigned int n = p.n_owned;
   shape_N.resize(8 * n);
   beta.resize(n);
@@ -302,6 +305,11 @@ void CFDDEMSolver::evaluate_and_send()
     // model B: every fluid-particle force but buoyancy (the pressure is hydrostatic-free).
     f_explicit[k] = lift + (model_b ? pressure + shear : Tensor<1, 3>());
     f_other[k] = buoyancy + (model_b ? Tensor<1, 3>() : pressure + shear);
+    // The parts for the output (the drag follows with u_n+1, set_particle_forces).
+    p.fluid_lift[k] = to_vec3(lift);
+    p.fluid_pressure[k] = to_vec3(pressure);
+    p.fluid_shear[k] = to_vec3(shear);
+    p.fluid_buoyancy[k] = to_vec3(buoyancy);
   }
   stop_on_first(bad_void_fraction);
   drag->compute_beta(dealii::make_array_view(std::as_const(eps_p)),
@@ -342,9 +350,11 @@ void CFDDEMSolver::set_particle_forces()
     else
       u = u_used[k];
     slip_after[k] = (u - v_used[k]).norm();
-    const Tensor<1, 3> exchanged = beta[k] * (u - v_used[k]) + f_explicit[k];
+    const Tensor<1, 3> drag_force = beta[k] * (u - v_used[k]);
+    const Tensor<1, 3> exchanged = drag_force + f_explicit[k];
     to_fluid += exchanged;
     p.fluid_force[k] = to_vec3(exchanged + f_other[k]);
+    p.fluid_drag[k] = to_vec3(drag_force);
   }
   for (unsigned int d = 0; d < 3; ++d)
     to_fluid[d] = dealii::Utilities::MPI::sum(to_fluid[d], comm);
@@ -470,6 +480,36 @@ void CFDDEMSolver::run()
       std::cout << "Fluid sections:" << std::endl;
     fluid->print_timer_summary();
   }
+}
+
+std::vector<Tensor<1, 3>> CFDDEMSolver::particle_force_density() const
+{
+  // At an output the particles' columns still hold the exchange of the fluid step just
+  // solved, and fluid_cell the cell it went to (the next locate is at the next step),
+  // whatever the DEM steps since have reordered or migrated. The sum repeats
+  // set_particle_forces' drag + f_explicit, so the density's integral is minus the
+  // exchange to the round-off of the sums.
+  const auto &p = dem->particles();
+  std::vector<double> sum(3 * table.n_cells(), 0.0);
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+  {
+    const int cell = p.fluid_cell[k];
+    if (cell < 0)
+      continue;
+    const dem::Vec3 explicit_part =
+        model_b ? p.fluid_lift[k] + (p.fluid_pressure[k] + p.fluid_shear[k])
+                : p.fluid_lift[k];
+    const dem::Vec3 exchanged = p.fluid_drag[k] + explicit_part;
+    for (unsigned int d = 0; d < 3; ++d)
+      sum[3 * cell + d] -= exchanged[d];
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sum.data(), static_cast<int>(sum.size()), MPI_DOUBLE, MPI_SUM,
+                comm);
+  std::vector<Tensor<1, 3>> density(table.n_cells());
+  for (unsigned int c = 0; c < table.n_cells(); ++c)
+    for (unsigned int d = 0; d < 3; ++d)
+      density[c][d] = sum[3 * c + d] / table.volume(c);
+  return density;
 }
 
 double CFDDEMSolver::bed_height() const

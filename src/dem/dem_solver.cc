@@ -491,6 +491,8 @@ void DEMSolver::checkpoint()
 void DEMSolver::restart_from(const std::string &file)
 {
   p = ParticleStorage();
+  if (fluid_force_parts)
+    p.keep_fluid_force_parts(); // zero until the coupling's next step: not checkpointed
   records = RecordTable();
   // Read with the saved cuts when the rank count is the same, so that every rank gets
   // back exactly its particles in their order; otherwise rebalance afterwards.

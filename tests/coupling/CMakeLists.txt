@@ -22,3 +22,5 @@ eunoe_add_test(NAME coupling_run_guards SOURCES run_guards.cc LIBRARIES ${_coupl
 if(TARGET eunoe-fluid-particles)
   add_dependencies(test_coupling_run_guards eunoe-fluid-particles)
 endif()
+eunoe_add_test(NAME coupling_force_output SOURCES force_output.cc LIBRARIES ${_coupling_libs}
+               RANKS 2 TIMEOUT 200)

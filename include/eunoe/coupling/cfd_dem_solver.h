@@ -95,6 +95,11 @@ public:
   double mean_particle_void_fraction() const;
   /// Mean over the particles of the slip speed |u_n+1(x_p) - v_p| of the last drag (m/s).
   double mean_slip() const;
+  /// The particle-fluid force density of the fluid output (N/m^3), by global active
+  /// cell index: minus the sum, over the particles whose exchange went to the cell, of
+  /// the force they exchanged with the fluid (drag + lift; model B also pressure and
+  /// shear), divided by the cell's volume. From the particles' force-part columns.
+  std::vector<dealii::Tensor<1, 3>> particle_force_density() const;
   /// Largest distance (m) of a particle centre outside its (clamped) cell.
   double max_outside_distance() const { return max_outside; }
 

@@ -49,6 +49,14 @@ public:
     external_forces = std::move(f);
   }
 
+  /// The particles keep the fluid force's parts (ParticleStorage::fluid_drag, ...) and
+  /// the output writes them with the total fluid force (the coupling; before setup()).
+  void keep_fluid_force_parts()
+  {
+    fluid_force_parts = true;
+    p.keep_fluid_force_parts();
+  }
+
   // State and global diagnostics (collective where they reduce over ranks).
   const ParticleStorage &particles() const { return p; }
   /// The coupling writes its columns (fluid force, torque, cell) between advance() calls.
@@ -96,6 +104,7 @@ private:
   NeighborSearch search;
   ParticleOutput output;
   ParticleStorage p;
+  bool fluid_force_parts = false; ///< keep_fluid_force_parts() was called
   PairList pairs;
   WallContactList wall_contacts;
   RecordTable records;

@@ -79,8 +79,10 @@ void write_checkpoint(MPI_Comm comm, const std::string &file, const CheckpointHe
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   std::vector<double> local;
+  // Without the fluid force's parts: the format stays version 2 (today's checkpoints
+  // restart), and the coupling recomputes the parts at its next step, before any output.
   for (unsigned int k = 0; k < p.n_owned; ++k)
-    pack_particle(p, records, k, local);
+    pack_particle(p, records, k, local, false);
   unsigned long n_local = p.n_owned, n_total = 0;
   MPI_Reduce(&n_local, &n_total, 1, MPI_UNSIGNED_LONG, MPI_SUM, 0, comm);
   int count = local.size();
@@ -152,7 +154,7 @@ read_checkpoint(const std::string &file, ParticleStorage &p, RecordTable &record
   {
     const Vec3 x = {all[q + 2], all[q + 3], all[q + 4]};
     if (keep(x))
-      q += unpack_particle(&all[q], p, records);
+      q += unpack_particle(&all[q], p, records, false);
     else
       q += packed_fixed_size + 4 * static_cast<std::size_t>(all[q + packed_fixed_size - 1]);
   }

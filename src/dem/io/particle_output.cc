@@ -33,12 +33,37 @@ std::string array_tag(const char *type, const char *name, int comps, std::uint64
   return os.str();
 }
 
-const char *point_arrays[][3] = {{"Int64", "id", "1"},
-                                 {"Int32", "type", "1"},
-                                 {"Float64", "diameter", "1"},
-                                 {"Float64", "velocity", "3"},
-                                 {"Float64", "angular_velocity", "3"},
-                                 {"Float64", "force", "3"}};
+/// One point-data array of the particle .vtu (and its .pvtu declaration).
+struct PointArray
+{
+  const char *type, *name;
+  int components;
+  const void *data;
+  std::uint64_t bytes_per_particle;
+};
+
+/// The point data of @p p's first @p n particles (@p diameter: 2 r, computed by the
+/// caller). With the fluid force's parts (the coupling): the total fluid force and its
+/// parts, named as Lethe's cfd-dem keys name the forces.
+std::vector<PointArray> point_arrays(const ParticleStorage &p, const double *diameter)
+{
+  std::vector<PointArray> a = {{"Int64", "id", 1, p.id.data(), 8},
+                               {"Int32", "type", 1, p.type.data(), 4},
+                               {"Float64", "diameter", 1, diameter, 8},
+                               {"Float64", "velocity", 3, p.v.data(), 24},
+                               {"Float64", "angular_velocity", 3, p.omega.data(), 24},
+                               {"Float64", "force", 3, p.force.data(), 24}};
+  if (p.with_fluid_force_parts)
+  {
+    const char *names[5] = {"drag_force", "lift_force", "pressure_force", "shear_force",
+                            "buoyancy_force"};
+    a.push_back({"Float64", "fluid_force", 3, p.fluid_force.data(), 24});
+    const auto parts = p.fluid_force_parts();
+    for (unsigned int i = 0; i < 5; ++i)
+      a.push_back({"Float64", names[i], 3, parts[i]->data(), 24});
+  }
+  return a;
+}
 
 std::string pad(unsigned int k)
 {
@@ -66,12 +91,9 @@ void write_particle_vtu(const std::string &file, const ParticleStorage &p, unsig
          "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
       << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
       << "\">\n<PointData>\n";
-  xml << array_tag("Int64", "id", 1, app.add(p.id.data(), 8ull * n));
-  xml << array_tag("Int32", "type", 1, app.add(p.type.data(), 4ull * n));
-  xml << array_tag("Float64", "diameter", 1, app.add(diam.data(), 8ull * n));
-  xml << array_tag("Float64", "velocity", 3, app.add(p.v.data(), 24ull * n));
-  xml << array_tag("Float64", "angular_velocity", 3, app.add(p.omega.data(), 24ull * n));
-  xml << array_tag("Float64", "force", 3, app.add(p.force.data(), 24ull * n));
+  for (const auto &a : point_arrays(p, diam.data()))
+    xml << array_tag(a.type, a.name, a.components,
+                     app.add(a.data, a.bytes_per_particle * n));
   xml << "</PointData>\n<Points>\n"
       << array_tag("Float64", "Points", 3, app.add(p.x.data(), 24ull * n))
       << "</Points>\n<Cells>\n"
@@ -119,9 +141,9 @@ void ParticleOutput::write(const ParticleStorage &p, double t)
       x << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
            "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
            "<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData>\n";
-      for (const auto &a : point_arrays)
-        x << "<PDataArray type=\"" << a[0] << "\" Name=\"" << a[1]
-          << "\" NumberOfComponents=\"" << a[2] << "\"/>\n";
+      for (const auto &a : point_arrays(p, nullptr))
+        x << "<PDataArray type=\"" << a.type << "\" Name=\"" << a.name
+          << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
       x << "</PPointData>\n<PPoints>\n<PDataArray type=\"Float64\" "
            "NumberOfComponents=\"3\"/>\n"
            "</PPoints>\n";

@@ -125,14 +125,14 @@ void SlabDecomposition::migrate(ParticleStorage &p, RecordTable &records)
     if (o == me)
       keep.push_back(k);
     else
-      pack_particle(p, records, k, out[o]);
+      pack_particle(p, records, k, out[o], p.with_fluid_force_parts);
   }
   const std::vector<double> in = exchange_buffers(comm, out);
   p.permute(keep);
   RecordTable rt = records.select(keep);
   p.n_owned = keep.size();
   for (std::size_t q = 0; q < in.size();)
-    q += unpack_particle(&in[q], p, rt);
+    q += unpack_particle(&in[q], p, rt, p.with_fluid_force_parts);
   p.n_owned = p.size();
   records = std::move(rt);
 }

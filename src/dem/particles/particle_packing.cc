@@ -3,7 +3,7 @@
 namespace eunoe::dem
 {
 void pack_particle(const ParticleStorage &p, const RecordTable &rt, unsigned int k,
-                   std::vector<double> &b)
+                   std::vector<double> &b, const bool with_parts)
 {
   b.push_back(static_cast<double>(p.id[k]));
   b.push_back(p.type[k]);
@@ -24,9 +24,14 @@ void pack_particle(const ParticleStorage &p, const RecordTable &rt, unsigned int
     for (unsigned int d = 0; d < 3; ++d)
       b.push_back(rt.rec[r].overlap[d]);
   }
+  if (with_parts)
+    for (const auto *a : p.fluid_force_parts())
+      for (unsigned int d = 0; d < 3; ++d)
+        b.push_back((*a)[k][d]);
 }
 
-std::size_t unpack_particle(const double *q, ParticleStorage &p, RecordTable &rt)
+std::size_t unpack_particle(const double *q, ParticleStorage &p, RecordTable &rt,
+                            const bool with_parts)
 {
   const std::size_t n = p.size();
   p.resize(n + 1);
@@ -48,6 +53,13 @@ std::size_t unpack_particle(const double *q, ParticleStorage &p, RecordTable &rt
   for (unsigned int k = 0; k < nrec; ++k, r += 4)
     rt.rec.push_back({static_cast<std::int64_t>(r[0]), {r[1], r[2], r[3]}});
   rt.offset.push_back(rt.rec.size());
-  return packed_fixed_size + 4 * nrec;
+  if (!with_parts)
+    return packed_fixed_size + 4 * nrec;
+  for (auto *a : p.fluid_force_parts())
+  {
+    (*a)[n] = {r[0], r[1], r[2]};
+    r += 3;
+  }
+  return packed_fixed_size + 4 * nrec + packed_parts_size;
 }
 } // namespace eunoe::dem

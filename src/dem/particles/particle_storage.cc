@@ -15,6 +15,16 @@ void ParticleStorage::resize(std::size_t n)
   fluid_force.resize(n);
   fluid_torque.resize(n);
   fluid_cell.resize(n, -1);
+  if (with_fluid_force_parts)
+    for (auto *a : fluid_force_parts())
+      a->resize(n);
+}
+
+void ParticleStorage::keep_fluid_force_parts()
+{
+  with_fluid_force_parts = true;
+  for (auto *a : fluid_force_parts())
+    a->resize(size());
 }
 
 void ParticleStorage::push_back(std::int64_t pid, int ptype, const Vec3 &px, const Vec3 &pv,
@@ -36,6 +46,9 @@ void ParticleStorage::push_back(std::int64_t pid, int ptype, const Vec3 &px, con
   fluid_force.push_back(Vec3());
   fluid_torque.push_back(Vec3());
   fluid_cell.push_back(-1);
+  if (with_fluid_force_parts)
+    for (auto *a : fluid_force_parts())
+      a->push_back(Vec3());
 }
 
 namespace
@@ -61,5 +74,8 @@ void ParticleStorage::permute(const std::vector<unsigned int> &perm)
   apply(fluid_force, perm);
   apply(fluid_torque, perm);
   apply(fluid_cell, perm);
+  if (with_fluid_force_parts)
+    for (auto *a : fluid_force_parts())
+      apply(*a, perm);
 }
 } // namespace eunoe::dem

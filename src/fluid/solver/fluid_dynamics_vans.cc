@@ -11,10 +11,12 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -908,10 +910,38 @@ void FluidDynamicsVANS<dim>::output_results()
     std::filesystem::create_directories(sc.output_path);
   MPI_Barrier(comm_);
   const FlowPostprocessor<dim> post(prm_.physical_properties.density);
+  // The coupling's force density as a DG0 vector field (declared before data_out, which
+  // refers to them): one value per cell and component, constant on the cell.
+  const FESystem<dim> density_fe(FE_DGQ<dim>(0), dim);
+  DoFHandler<dim> density_dof(triangulation_);
+  LinearAlgebra::distributed::Vector<double> density;
+  if (force_density_)
+  {
+    const std::vector<Tensor<1, dim>> values = force_density_();
+    density_dof.distribute_dofs(density_fe);
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(density_dof, relevant);
+    density.reinit(density_dof.locally_owned_dofs(), relevant, comm_);
+    std::vector<types::global_dof_index> dofs(dim);
+    for (const auto &cell : density_dof.active_cell_iterators())
+      if (cell->is_locally_owned())
+      {
+        cell->get_dof_indices(dofs);
+        const Tensor<1, dim> &f = values.at(cell->global_active_cell_index());
+        for (unsigned int i = 0; i < dim; ++i)
+          density[dofs[i]] = f[density_fe.system_to_component_index(i).first];
+      }
+    density.update_ghost_values();
+  }
   DataOut<dim> data_out;
   data_out.attach_triangulation(triangulation_);
   data_out.add_data_vector(dof_handler_, present_solution_, post);
   data_out.add_data_vector(eps_dof_, eps_[0], "void_fraction");
+  if (force_density_)
+    data_out.add_data_vector(
+        density_dof, density, std::vector<std::string>(dim, "particle_fluid_force_density"),
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+            dim, DataComponentInterpretation::component_is_part_of_vector));
   Vector<float> subdomain(triangulation_.n_active_cells());
   for (auto &v : subdomain)
     v = triangulation_.locally_owned_subdomain();

@@ -2,7 +2,9 @@
 // Particle output for ParaView/VTK: one .vtu per rank and output time (VTK_VERTEX cells,
 // raw appended binary), a .pvtu gathering the ranks' pieces, and a .pvd collection of all
 // times, rewritten atomically after each output. Point data: id, type, diameter,
-// velocity, angular_velocity, force. The mesh boundary is written once as a .vtu.
+// velocity, angular_velocity, force; with the fluid force's parts (the coupling,
+// ParticleStorage::with_fluid_force_parts) also fluid_force, drag_force, lift_force,
+// pressure_force, shear_force, buoyancy_force (N). The mesh boundary is written once.
 
 #include <eunoe/core/mesh.h>
 #include <eunoe/dem/particles/particle_storage.h>

@@ -6,6 +6,7 @@
 
 #include <eunoe/dem/particles/vec3.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,13 @@ struct ParticleStorage
   /// active cell index, the start of the next locate; -1: unknown).
   std::vector<Vec3> fluid_force, fluid_torque;
   std::vector<std::int32_t> fluid_cell;
+  /// The parts of fluid_force (N) for the coupling's particle output: drag, Saffman-Mei
+  /// lift, pressure, shear and buoyancy. Held only when `with_fluid_force_parts` is set
+  /// (by the coupling, before the particles exist), and then permuted and migrated with
+  /// the particle but never checkpointed (recomputed at every coupling step before any
+  /// output); a DEM-only run keeps them empty and pays nothing for them.
+  bool with_fluid_force_parts = false;
+  std::vector<Vec3> fluid_drag, fluid_lift, fluid_pressure, fluid_shear, fluid_buoyancy;
   unsigned int n_owned = 0;
 
   std::size_t size() const { return x.size(); }
@@ -42,6 +50,17 @@ struct ParticleStorage
                  double radius, double density);
   /// Reorders all arrays so that new index k holds old index perm[k] (size n <= size()).
   void permute(const std::vector<unsigned int> &perm);
+  /// Sets with_fluid_force_parts and sizes the parts' columns (zero) to size().
+  void keep_fluid_force_parts();
+  /// The parts' columns, in the order drag, lift, pressure, shear, buoyancy.
+  std::array<std::vector<Vec3> *, 5> fluid_force_parts()
+  {
+    return {{&fluid_drag, &fluid_lift, &fluid_pressure, &fluid_shear, &fluid_buoyancy}};
+  }
+  std::array<const std::vector<Vec3> *, 5> fluid_force_parts() const
+  {
+    return {{&fluid_drag, &fluid_lift, &fluid_pressure, &fluid_shear, &fluid_buoyancy}};
+  }
   /// Drops the ghosts.
   void truncate_to_owned() { resize(n_owned); }
 };

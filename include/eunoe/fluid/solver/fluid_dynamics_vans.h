@@ -106,6 +106,13 @@ public:
       const VectorType &solution, const dealii::AffineConstraints<double> &constraints,
       VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix)>;
   void set_point_term_assembler(PointTermAssembler f) { point_terms_ = std::move(f); }
+  /// The particle-fluid force density of the output (the coupling): output_results()
+  /// calls it and writes, as the cell-wise constant vector field
+  /// `particle_fluid_force_density`, the value it returns for each cell, indexed by
+  /// global active cell index: the force per unit volume (N/m^3) that the particles exert
+  /// on the fluid. Empty (the default): the field is not written.
+  using CellVectorField = std::function<std::vector<dealii::Tensor<1, dim>>()>;
+  void set_particle_force_density(CellVectorField f) { force_density_ = std::move(f); }
   /// The point terms as cell averages for the SUPG/PSPG strong momentum residual only
   /// (doc/coupling.md, "The exchange in the strong residual"): for each locally owned
   /// cell with particles, @p cells its global active cell index and @p values (dim + 1
@@ -220,6 +227,7 @@ private:
   bool refresh_preconditioner_ = false, preconditioner_stale_ = false;
   unsigned long preconditioner_setups_ = 0, preconditioner_reuses_ = 0;
   bool have_force_ = false, have_beta_ = false;
+  CellVectorField force_density_;     // the coupling's, see set_particle_force_density()
   PointTermAssembler point_terms_;    // the coupling's, see set_point_term_assembler()
   std::vector<double> cell_exchange_; // [owned cell][dim + 1], set_strong_residual_exchange
   std::unordered_map<dealii::types::global_cell_index, unsigned int> owned_cell_position_;
