@@ -13,7 +13,7 @@
 //    particles of the exchanged force (drag + lift in model A; + pressure + shear in
 //    model B) to 1e-12 relative, and the fluid .vtu declares the field.
 // Model A and model B.
-#include "coupling_case.h"
+#include "falling_bed_case.h"
 
 #include <eunoe/closures/drag/particle_reynolds.h>
 
@@ -101,24 +101,8 @@ std::vector<std::string> particle_pieces(const std::string &dir, unsigned int in
 bool run_case(const std::string &model)
 {
   const bool model_b = model == "modelB";
-  test::BoxCase c;
-  c.box = "0,0,0 : 0.04,0.04,0.08 : true";
-  c.refinement = 3;
-  c.number = 1500;
-  c.boundary_conditions = test::inflow_from_below(0.05);
-  c.cfd_dem = "  set vans model = " + model +
-              "\n  set drag model = rong\n  set saffman lift force = true\n"
-              "  set coupling frequency = 80\n";
-  c.void_fraction = "  set l2 smoothing factor = 1.6e-5\n";
-  c.insertion =
-      "  set insertion method = non_uniform\n"
-      "  set inserted number of particles at each time step = 1500\n"
-      "  set insertion frequency = 1\n"
-      "  set insertion box minimum x = 0.001\n  set insertion box minimum y = 0.001\n"
-      "  set insertion box minimum z = 0.005\n  set insertion box maximum x = 0.039\n"
-      "  set insertion box maximum y = 0.039\n  set insertion box maximum z = 0.04\n"
-      "  set insertion distance threshold = 1.4\n"
-      "  set insertion random number range = 0.3\n";
+  test::BoxCase c = test::falling_bed("  set vans model = " + model +
+                                      "\n  set coupling frequency = 80\n");
   c.time_step = 4e-3;
   c.time_end = 2e-2;
   c.output_path = "./output-force-output-" + model + "/";

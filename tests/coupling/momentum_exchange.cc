@@ -6,7 +6,7 @@
 // total the particles received, summed on their DEM ranks, to round-off (1e-12
 // relative): model B with every force, model A with drag + lift, semi-implicit and
 // explicit drag, with Saffman-Mei lift on. On 2 ranks (slabs and p4est cells differ).
-#include "coupling_case.h"
+#include "falling_bed_case.h"
 
 using namespace eunoe::coupling;
 
@@ -15,25 +15,10 @@ namespace
 bool run_case(const std::string &model, const std::string &coupling)
 {
   const std::string name = model + "-" + coupling;
-  test::BoxCase c;
-  c.box = "0,0,0 : 0.04,0.04,0.08 : true";
-  c.refinement = 3;
-  c.number = 1500;
-  c.boundary_conditions = test::inflow_from_below(0.05);
-  c.cfd_dem = "  set vans model = " + model +
-              "\n  set drag model = rong\n  set saffman lift force = true\n"
-              "  set coupling frequency = 40\n  set drag coupling = " +
-              coupling + "\n";
-  c.void_fraction = "  set l2 smoothing factor = 1.6e-5\n";
-  c.insertion =
-      "  set insertion method = non_uniform\n"
-      "  set inserted number of particles at each time step = 1500\n"
-      "  set insertion frequency = 1\n"
-      "  set insertion box minimum x = 0.001\n  set insertion box minimum y = 0.001\n"
-      "  set insertion box minimum z = 0.005\n  set insertion box maximum x = 0.039\n"
-      "  set insertion box maximum y = 0.039\n  set insertion box maximum z = 0.04\n"
-      "  set insertion distance threshold = 1.4\n"
-      "  set insertion random number range = 0.3\n";
+  test::BoxCase c = test::falling_bed("  set vans model = " + model +
+                                      "\n  set coupling frequency = 40\n"
+                                      "  set drag coupling = " +
+                                      coupling + "\n");
   c.time_step = 2e-3;
   c.output_path = "./output-momentum-" + name + "/";
   auto s = test::make_solver(c, name);
