@@ -26,3 +26,5 @@ eunoe_add_test(NAME coupling_pressure_slope_voidage SOURCES pressure_slope_voida
                LIBRARIES coupling TIMEOUT 30)
 eunoe_add_test(NAME coupling_fluidized_bed SOURCES fluidized_bed.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 400)
+eunoe_add_test(NAME coupling_force_output SOURCES force_output.cc LIBRARIES ${_coupling_libs}
+               RANKS 2 TIMEOUT 200)
