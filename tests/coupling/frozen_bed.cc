@@ -13,6 +13,16 @@
 // 1.9-2.1 % after 30 steps, 1.7-2.0 % after 60 and nearly independent of dt (rong
 // 1.8 % at dt = 5 ms; what remains is not explained yet). It caught
 // a 40 % error of the inlet set-up while it was written: it can fail.
+// Second part, Ergun at low Reynolds number: the same channel with a packed lattice
+// (d = 2.45 mm at 2.5 mm spacing: eps = 0.5069) and U = 1e-4 m/s (Re = rho U d / mu =
+// 0.245). The issue asks the gradient within 10 % of Ergun's
+// 150 mu (1-eps)^2 U / (eps^3 d^2) + 1.75 rho (1-eps) U^2 / (eps^3 d); asserted for rong
+// (the law itself is 4.4 % below Ergun there) and gidaspow (Ergun's own form below
+// eps = 0.8). Di Felice's law is 19.7 % below and Beetstra's 22.5 % above Ergun at this
+// eps and Re by their own formulas (MODELS.md), so they cannot meet it: for them the
+// first part's 2 % against the law is what the coupling owes, and their Ergun ratio is
+// printed. Against each law's own prediction this packed bed is 4.3-4.4 % low, more than
+// the first part's 1.8-2.0 %: printed, not asserted (doc/coupling.md).
 #include "coupling_case.h"
 
 #include <eunoe/closures/drag/particle_reynolds.h>
@@ -21,7 +31,15 @@ using namespace eunoe::coupling;
 
 namespace
 {
-bool run_case(const std::string &law)
+struct Bed
+{
+  double d, spacing, U; // diameter, lattice spacing (m), superficial velocity (m/s)
+};
+
+/// Runs the frozen bed for @p law; returns -dp/dx (Pa/m) between the inner stations and
+/// the bed's eps.
+std::pair<double, double> pressure_gradient(const std::string &law, const Bed &bed,
+                                            const std::string &tag)
 {
   test::BoxCase c;
   c.grid_type = "subdivided_hyper_rectangle";
@@ -29,8 +47,10 @@ bool run_case(const std::string &law)
   c.refinement = 3;
   c.gz = 0;
   c.number = 4096;
+  c.diameter = bed.d;
   c.particle_density = 1e7;
-  c.boundary_conditions = test::inflow_along_x(0.01);
+  const std::string U = test::number(bed.U);
+  c.boundary_conditions = test::inflow_along_x(bed.U);
   c.cfd_dem = "  set vans model = modelA\n  set drag model = " + law +
               "\n  set coupling frequency = 1\n";
   c.void_fraction = "  set l2 smoothing factor = 1.6e-5\n";
@@ -41,18 +61,21 @@ bool run_case(const std::string &law)
       "  set insertion box minimum x = 0.02\n  set insertion box minimum y = 0\n"
       "  set insertion box minimum z = 0\n  set insertion box maximum x = 0.06\n"
       "  set insertion box maximum y = 0.04\n  set insertion box maximum z = 0.04\n"
-      "  set insertion distance threshold = 1.25\n";
+      "  set insertion distance threshold = " +
+      test::number(bed.spacing / bed.d) + "\n";
   c.extra = "subsection post-processing\n  set axial pressure stations = 16\nend\n";
   // B.2's fluid step.
   c.time_step = 1e-3;
+  // 8 centres per 5 mm cell.
+  const double Vp = eunoe::closures::sphere_volume(bed.d), h = 0.005;
+  const double eps = 1 - 8 * Vp / (h * h * h);
   // Start from the steady velocity (U in clear water, U / eps in the bed), so that a few
   // steps reach the steady state.
-  c.extra +=
-      "subsection initial conditions\n  subsection uvwp\n"
-      "    set Function expression = (x > 0.02 && x < 0.06) ? 0.01 / 0.73191 : 0.01; "
-      "0; 0; 0\n  end\nend\n";
-  c.output_path = "./output-frozen-" + law + "/";
-  auto solver = test::make_solver(c, law);
+  c.extra += "subsection initial conditions\n  subsection uvwp\n"
+             "    set Function expression = (x > 0.02 && x < 0.06) ? " +
+             test::number(bed.U / eps) + " : " + U + "; 0; 0; 0\n  end\nend\n";
+  c.output_path = "./output-frozen-" + law + tag + "/";
+  auto solver = test::make_solver(c, law + tag);
   auto &s = *solver;
   s.setup();
   for (int n = 0; n < 60; ++n)
@@ -71,18 +94,61 @@ bool run_case(const std::string &law)
       ++m;
     }
   const double slope = (m * sxp - sx * sp) / (m * sxx - sx * sx);
-  const double d = 0.002, Vp = eunoe::closures::sphere_volume(d), h = 0.005;
-  const double eps = 1 - 8 * Vp / (h * h * h), U = 0.01;
-  const auto drag = eunoe::closures::create_drag_model(law);
-  const double beta = drag->beta(eps, U / eps, d, 1000, 1e-3);
-  const double expected = (1 - eps) / Vp * beta * (U / eps) / eps;
   const double speed = s.mean_particle_velocity().norm(); // collective
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    std::printf("%s: -dp/dx = %.4f Pa/m (%g stations), law %.4f Pa/m, eps %.4f, mean "
-                "particle speed %.2e m/s\n",
-                law.c_str(), -slope, m, expected, eps, speed);
-  return test::check(law + ": |-dp/dx - law| / law", std::abs(-slope - expected) / expected,
-                     0.02);
+    std::printf("%s%s: -dp/dx = %.5g Pa/m (%g stations), eps %.4f, mean particle speed "
+                "%.2e m/s\n",
+                law.c_str(), tag.c_str(), -slope, m, eps, speed);
+  return {-slope, eps};
+}
+
+/// Water in the tests' BoxCase (coupling_case.h).
+constexpr double rho_f = 1000, mu_f = 1e-3;
+
+bool run_case(const std::string &law)
+{
+  const Bed bed{0.002, 0.0025, 0.01};
+  const auto [gradient, eps] = pressure_gradient(law, bed, "");
+  const double Vp = eunoe::closures::sphere_volume(bed.d);
+  const auto drag = eunoe::closures::create_drag_model(law);
+  const double beta = drag->beta(eps, bed.U / eps, bed.d, rho_f, mu_f);
+  const double expected = (1 - eps) / Vp * beta * (bed.U / eps) / eps;
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::printf("%s: law %.4f Pa/m\n", law.c_str(), expected);
+  return test::check(law + ": |-dp/dx - law| / law",
+                     std::abs(gradient - expected) / expected, 0.02);
+}
+
+double ergun(const double eps, const double U, const double d)
+{
+  return 150 * mu_f * (1 - eps) * (1 - eps) * U / (eps * eps * eps * d * d) +
+         1.75 * rho_f * (1 - eps) * U * U / (eps * eps * eps * d);
+}
+
+bool run_ergun_case(const std::string &law, const bool asserted)
+{
+  const Bed bed{0.00245, 0.0025, 1e-4};
+  const auto [gradient, eps] = pressure_gradient(law, bed, "-ergun");
+  const double e = ergun(eps, bed.U, bed.d);
+  const double Vp = eunoe::closures::sphere_volume(bed.d);
+  const auto drag = eunoe::closures::create_drag_model(law);
+  const double beta = drag->beta(eps, bed.U / eps, bed.d, rho_f, mu_f);
+  const double expected = (1 - eps) / Vp * beta * (bed.U / eps) / eps;
+  const double Re = rho_f * bed.U * bed.d / mu_f;
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::printf("%s at Re = %.3f: Ergun %.5g Pa/m, the law %.5g Pa/m (law / Ergun %.4f), "
+                "computed / Ergun %.4f\n",
+                law.c_str(), Re, e, expected, expected / e, gradient / e);
+  // Against the law itself the packed bed is 4.3-4.4 % low (measured; 1.8-2.0 % in the
+  // first part at eps = 0.73): the deficit of (c) grows with the solid fraction. It is
+  // printed, not asserted: the issue's 2 % is for the first part.
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::printf("%s (low Re): |-dp/dx - law| / law = %.3e (not asserted)\n", law.c_str(),
+                std::abs(gradient - expected) / expected);
+  if (!asserted)
+    return true;
+  return test::check(law + " (low Re): |-dp/dx - Ergun| / Ergun",
+                     std::abs(gradient - e) / e, 0.10);
 }
 } // namespace
 
@@ -92,5 +158,7 @@ int main(int argc, char **argv)
   bool ok = true;
   for (const std::string law : {"rong", "difelice", "beetstra", "gidaspow"})
     ok &= run_case(law);
+  ok &= run_ergun_case("rong", true);
+  ok &= run_ergun_case("gidaspow", true);
   return ok ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 // Test (f, restart part) of issue 11: the coupled checkpoint. 400 spheres in water
 // entering from below (the momentum-exchange case, smaller), 2 ranks, 4 fluid steps of
-// 40 DEM steps: run A goes through uninterrupted; run B writes a checkpoint after every
+// 40 DEM steps: run A goes through uninterrupted (writing checkpoints of its own at every
+// step, see below); run B writes a checkpoint after every
 // fluid step up to step 2 (generation 2 replaces generation 1), then a fresh solver
 // restarts from it and runs to step 4. With the same ranks the restart must continue to
 // round-off: particle positions and velocities (matched by id) and the fluid solution
@@ -146,7 +147,12 @@ int main(int argc, char **argv)
                             "  set filename = coupled\n";
   const std::string restart = "  set restart = true\n  set filename = coupled\n";
 
-  auto a = test::make_solver(bed(8e-3, ""), "uninterrupted.prm");
+  // Run A writes checkpoints as run B does (another file name): a checkpoint rebuilds
+  // the Jacobian and the preconditioner at the next step (the restarted run has neither),
+  // so the restart continues the run that wrote it, which is the run A stands for.
+  auto a = test::make_solver(
+      bed(8e-3, "  set checkpoint = true\n  set frequency = 1\n  set filename = a\n"),
+      "uninterrupted.prm");
   a->run();
   const std::string series_a = read(series_file());
   {
@@ -172,7 +178,12 @@ int main(int argc, char **argv)
                                out + "coupled.cfd-dem.3.checkpoint");
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  auto b = test::make_solver(bed(8e-3, restart), "restarted.prm");
+  // The restarted run keeps the checkpoint schedule of the run it continues (a checkpoint
+  // rebuilds the Jacobian and the preconditioner at the next step, doc/coupling.md); it
+  // writes generations 3 and 4 over the interrupted generation 3.
+  auto b = test::make_solver(
+      bed(8e-3, restart + "  set checkpoint = true\n  set frequency = 1\n"),
+      "restarted.prm");
   b->run();
   ok &= test::check("restarted run: |t_B - t_A| / t_A",
                     std::abs(b->time() - a->time()) / a->time(), 1e-14);
@@ -213,12 +224,12 @@ int main(int argc, char **argv)
   MPI_Barrier(MPI_COMM_WORLD);
   if (root)
   {
-    const std::string dem = read(out + "coupled.cfd-dem.2.checkpoint");
-    std::ofstream(out + "coupled.cfd-dem.2.checkpoint", std::ios::binary)
+    const std::string dem = read(out + "coupled.cfd-dem.4.checkpoint");
+    std::ofstream(out + "coupled.cfd-dem.4.checkpoint", std::ios::binary)
         << dem.substr(0, dem.size() / 2);
   }
   ok &= expect_input_error("truncated_dem_part", restart,
-                           out + "coupled.cfd-dem.2.checkpoint");
+                           out + "coupled.cfd-dem.4.checkpoint");
   MPI_Barrier(MPI_COMM_WORLD);
   if (root)
   {

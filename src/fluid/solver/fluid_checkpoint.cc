@@ -240,6 +240,14 @@ void FluidDynamicsVANS<dim>::write_checkpoint()
 {
   AssertThrow(timer_, ExcMessage("write_checkpoint() needs setup() first"));
   TimerOutput::Scope scope(*timer_, "checkpoint");
+  // A run restarted from this checkpoint starts without a Jacobian or a preconditioner;
+  // this run drops both too, so that its next solve builds them as the restarted run
+  // does and the restart continues it to round-off (a Jacobian kept by the inexact
+  // Newton, or a preconditioner kept from an older Jacobian or recomputed on the
+  // symbolic data of one, would give other GMRES iterates within the tolerances).
+  matrix_valid_ = false;
+  schur_preconditioner_.reset();
+  preconditioner_.reset();
   const auto &sc = prm_.simulation_control;
   const bool root = Utilities::MPI::this_mpi_process(comm_) == 0;
   const std::string prefix = sc.output_path + prm_.restart.filename;
