@@ -641,6 +641,8 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
   const auto setup_preconditioner = [&]
   {
     TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
+    preconditioner_stale_ = false;
+    ++preconditioner_setups_;
     if (use_schur_)
     {
       if (!schur_preconditioner_)
@@ -718,8 +720,6 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
   {
     setup_preconditioner();
     fresh = true;
-    preconditioner_stale_ = false;
-    ++preconditioner_setups_;
   }
   else if (new_matrix)
   {
@@ -738,8 +738,6 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
       // solve again before calling it a failure.
       setup_preconditioner();
       fresh = true;
-      preconditioner_stale_ = false;
-      ++preconditioner_setups_;
     }
   }
   else if (!fresh)
