@@ -14,7 +14,8 @@ int main()
   const double d = 1e-3, rho = 1000.0, mu = 1e-3;
   auto law = [](const char *name) { return eunoe::closures::create_drag_model(name); };
   const auto rong = law("rong"), difelice = law("difelice"), beetstra = law("beetstra"),
-             gidaspow = law("gidaspow"), dallavalle = law("dallavalle");
+             gidaspow = law("gidaspow"), dallavalle = law("dallavalle"),
+             gidaspow_lethe = law("gidaspow_lethe");
   const double tol = 1e-9;
 
   // ---- Point 1: eps = 0.5, Re_p = 10, slip = 10 / 500 = 0.02 m/s.
@@ -106,6 +107,18 @@ int main()
   //   = 5.66804010e-5.
   check_relative("gidaspow eps=0.9 Re=100 (Wen-Yu, Schiller-Naumann)",
                  gidaspow->beta(0.9, 0.1111111111111111, d, rho, mu), 5.668040103e-5, tol);
+
+  // Gidaspow as Lethe codes it (the thesis's Eq. 6.21 below eps = 0.8): the standard
+  // law's values above divided by eps. Ergun branch, eps = 0.5, Re_p = 10: 9.68657735e-5
+  //   / 0.5 = 1.93731547e-4 (= V_p / (1 - eps) * [150 (1-eps)^2 mu / (eps^2 d^2) + 1.75
+  //   (1-eps) rho |u-v| / (eps d)], Eq. 6.21's first line: 150000 + 35000 = 185000 kg/(m3
+  //   s), * 5.23598776e-10 / 0.5 = 1.93731547e-4). Wen-Yu, eps = 0.9, Re_p = 100:
+  //   5.66804010e-5 / 0.9 = 6.29782234e-5.
+  check_relative("gidaspow_lethe eps=0.5 Re=10 (Eq. 6.21, Ergun)",
+                 gidaspow_lethe->beta(0.5, 0.02, d, rho, mu), 1.937315470e-4, tol);
+  check_relative("gidaspow_lethe eps=0.9 Re=100 (Wen-Yu / eps)",
+                 gidaspow_lethe->beta(0.9, 0.1111111111111111, d, rho, mu), 6.297822337e-5,
+                 tol);
 
   std::printf("%d failure(s)\n", eunoe_test::failures);
   return eunoe_test::failures;

@@ -95,14 +95,14 @@ int main()
   // floating-point contraction (-march=native gives fused multiply-adds).
   char worst_text[32];
   std::snprintf(worst_text, sizeof(worst_text), "%.3g", worst);
-  check_true(std::string("batched rong equals the inline law (max rel. diff ") + worst_text +
-                 ", tolerance 1e-13)",
+  check_true(std::string("batched rong equals the inline law (max rel. diff ") +
+                 worst_text + ", tolerance 1e-13)",
              worst <= 1e-13);
 
-  // Factory: the five prm names, each creating the law of that name; others refused.
-  const std::vector<std::string> names = {"rong", "difelice", "beetstra", "gidaspow",
-                                          "dallavalle"};
-  check_true("factory lists rong, difelice, beetstra, gidaspow, dallavalle",
+  // Factory: the six prm names, each creating the law of that name; others refused.
+  const std::vector<std::string> names = {"rong",     "difelice",       "beetstra",
+                                          "gidaspow", "gidaspow_lethe", "dallavalle"};
+  check_true("factory lists rong, difelice, beetstra, gidaspow, gidaspow_lethe, dallavalle",
              drag_model_names() == names);
   for (const auto &n : names)
     check_true("create_drag_model(\"" + n + "\")->name() == " + n,
@@ -118,7 +118,8 @@ int main()
     std::printf("     message: %s\n", m.c_str());
     refused = m.find("case.prm") != std::string::npos &&
               m.find("drag model") != std::string::npos &&
-              m.find("rong|difelice|beetstra|gidaspow|dallavalle") != std::string::npos;
+              m.find("rong|difelice|beetstra|gidaspow|gidaspow_lethe|dallavalle") !=
+                  std::string::npos;
   }
   check_true("unknown drag model refused with file, key and allowed names", refused);
 

@@ -8,6 +8,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -151,8 +152,11 @@ void write_bed_expansion_table(std::ostream &os, const BedExpansionParameters &p
        << " Pa\n";
     os << "   " << std::setw(8) << "Q L/min" << std::setw(9) << "U m/s" << std::setw(7)
        << "U/U0" << std::setw(7) << "RZ" << std::setw(7) << "RZ k=1";
+    // Each law's column is at least 9 wide and one wider than its name.
+    const auto width = [](const char *l)
+    { return std::max<int>(9, static_cast<int>(std::string(l).size()) + 1); };
     for (const char *l : bed_expansion_drag_laws())
-      os << std::setw(9) << l;
+      os << std::setw(width(l)) << l;
     os << std::setw(9) << "H_RZ m" << std::setw(9) << "H_rong m"
        << "\n";
     for (const BedExpansionRow &r : result.rows)
@@ -163,8 +167,8 @@ void write_bed_expansion_table(std::ostream &os, const BedExpansionParameters &p
          << fixed(r.velocity, 5) << std::setw(7)
          << fixed(r.velocity / s.terminal_velocity, 3) << std::setw(7) << fixed(r.eps_rz, 3)
          << std::setw(7) << fixed(r.eps_rz_k1, 3);
-      for (const double e : r.eps_drag)
-        os << std::setw(9) << fixed(e, 3);
+      for (unsigned int l = 0; l < r.eps_drag.size(); ++l)
+        os << std::setw(width(bed_expansion_drag_laws()[l])) << fixed(r.eps_drag[l], 3);
       os << std::setw(9)
          << fixed(bed_height(s.bed_mass, s.rho_p, par.column_diameter, r.eps_rz), 3)
          << std::setw(9)

@@ -3,6 +3,7 @@
 #include <eunoe/closures/drag/di_felice.h>
 #include <eunoe/closures/drag/drag_model.h>
 #include <eunoe/closures/drag/gidaspow.h>
+#include <eunoe/closures/drag/gidaspow_lethe.h>
 #include <eunoe/closures/drag/rong.h>
 #include <eunoe/core/input_error.h>
 
@@ -25,8 +26,8 @@ std::pair<std::string, Maker> entry()
 const std::vector<std::pair<std::string, Maker>> &registry()
 {
   static const std::vector<std::pair<std::string, Maker>> laws = {
-      entry<RongDrag>(), entry<DiFeliceDrag>(), entry<BeetstraDrag>(),
-      entry<GidaspowDrag>(), entry<DallaValleDrag>()};
+      entry<RongDrag>(),     entry<DiFeliceDrag>(),      entry<BeetstraDrag>(),
+      entry<GidaspowDrag>(), entry<GidaspowLetheDrag>(), entry<DallaValleDrag>()};
   return laws;
 }
 } // namespace
@@ -63,11 +64,12 @@ std::unique_ptr<DragModel> create_drag_model(const std::string &name,
 
 void DragParameters::declare_parameters(dealii::ParameterHandler &prm)
 {
-  prm.declare_entry("drag model", "rong",
-                    dealii::Patterns::Selection(drag_model_selection()),
-                    "Drag law of the fluid-particle coupling: rong (Rong et al. 2013), "
-                    "difelice (Di Felice 1994), beetstra (Beetstra et al. 2007, "
-                    "monodisperse), gidaspow (Gidaspow 1994), dallavalle (single sphere)");
+  prm.declare_entry(
+      "drag model", "rong", dealii::Patterns::Selection(drag_model_selection()),
+      "Drag law of the fluid-particle coupling: rong (Rong et al. 2013), "
+      "difelice (Di Felice 1994), beetstra (Beetstra et al. 2007, "
+      "monodisperse), gidaspow (Gidaspow 1994), gidaspow_lethe (gidaspow / eps: "
+      "the thesis's Eq. 6.21 and Lethe's form), dallavalle (single sphere)");
 }
 
 void DragParameters::parse_parameters(dealii::ParameterHandler &prm,

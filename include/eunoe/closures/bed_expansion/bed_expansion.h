@@ -2,8 +2,8 @@
 // eunoe-bed-expansion: the expansion of a liquid-fluidized bed at given flow rates
 // (thesis Chapter 5), by Richardson-Zaki (n of Khan-Richardson, k of Eq. 5.4 and k = 1)
 // and by the drag balance of drag_balance.h with the Rong, Di Felice, Beetstra and
-// Gidaspow laws; with the terminal and minimum-fluidization velocities, Ar, Re_0 and the
-// bed pressure drop.
+// Gidaspow laws (and Gidaspow as Lethe codes it, gidaspow_lethe); with the terminal and
+// minimum-fluidization velocities, Ar, Re_0 and the bed pressure drop.
 
 #include <eunoe/closures/bed_expansion/bed_expansion_parameters.h>
 
@@ -17,10 +17,10 @@
 namespace eunoe::closures
 {
 /// The drag laws of the balance columns (eps_<name>, H_<name>_m).
-inline const std::array<const char *, 4> &bed_expansion_drag_laws()
+inline const std::array<const char *, 5> &bed_expansion_drag_laws()
 {
-  static const std::array<const char *, 4> laws = {
-      {"rong", "difelice", "beetstra", "gidaspow"}};
+  static const std::array<const char *, 5> laws = {
+      {"rong", "difelice", "beetstra", "gidaspow", "gidaspow_lethe"}};
   return laws;
 }
 
@@ -44,7 +44,7 @@ struct BedExpansionRow
   double flow_rate = 0;      ///< L/min
   double velocity = 0;       ///< m/s
   double eps_rz = 0, eps_rz_k1 = 0;
-  std::array<double, 4> eps_drag{}; ///< NaN where the law washes the bed out or packs it
+  std::array<double, 5> eps_drag{}; ///< NaN where the law washes the bed out or packs it
   bool below_minimum_fluidization = false;
 };
 

@@ -40,7 +40,8 @@ class DragModel
 public:
   virtual ~DragModel() = default;
 
-  /// The prm name of the law (rong, difelice, beetstra, gidaspow, dallavalle).
+  /// The prm name of the law (rong, difelice, beetstra, gidaspow, gidaspow_lethe,
+  /// dallavalle).
   virtual std::string name() const = 0;
 
   /// beta[i] for particle i from eps[i], slip[i] = |u_i - v_i| and diameter d[i]; all
@@ -107,7 +108,8 @@ public:
 /// The prm names of the registered drag laws, in registration order.
 const std::vector<std::string> &drag_model_names();
 
-/// "rong|difelice|beetstra|gidaspow|dallavalle" (a deal.II Selection pattern).
+/// "rong|difelice|beetstra|gidaspow|gidaspow_lethe|dallavalle" (a deal.II Selection
+/// pattern).
 std::string drag_model_selection();
 
 /// Creates the law registered as @p name; an unknown name throws an InputError naming

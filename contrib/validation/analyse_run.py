@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Results of one validation run (issue 12): a row of doc/validation/summary.csv and the
+run's small result files in doc/validation/<run>/.
+
+    analyse_run.py <run> [--window W] [--min-transient T]
+
+Reads examples/lsfb-<particle>/output-<run>/: the time series (pressure drop, bed height,
+bed voidage by the pressure slope, every fluid step), log.txt (the cost), the fluid frames
+(channelling, radial voidage) and the particle frames (what carries the bed).
+
+Pseudo-steady state (thesis 6.5): the bed voidage enters the band of 3 standard deviations
+around its mean over the last `window` seconds (5 s in the thesis; at most half the run
+here); the statistics are taken from then on, but not before `min-transient` (0.5 s: the
+impulsive start) nor before t_end - window. The thesis then waits 5 s more; runs of a few
+seconds cannot, and doc/validation.md says which windows were used.
+"""
+
+import argparse
+import csv
+import json
+import math
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import campaign  # noqa: E402
+
+ROOT = HERE.parent.parent
+sys.path.insert(0, str(ROOT / "contrib/postprocessing/src"))
+from eunoe_post.fluidized_bed.steady_state import find_pseudo_steady_state  # noqa: E402
+from eunoe_post.io import read_pvd  # noqa: E402
+
+SUMMARY_COLUMNS = ["run", "particle", "U_m_s", "drag", "lift", "dp_Pa", "dp_std_Pa",
+                   "dp_expected_Pa", "eps", "eps_std", "eps_drag_balance", "eps_rz_k",
+                   "eps_rz_k1", "t_steady_s", "t_end_s", "core_s_per_sim_s"]
+RING = 0.8  # channelling: outer ring r > 0.8 R (issue 12)
+RADIAL_BINS = 10
+
+
+def read_series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise SystemExit(f"{path}: no rows yet")
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def cost(log):
+    """The last progress line's core-seconds per simulated second of each invocation,
+    weighted by the simulated time it covered (a continued run has several)."""
+    segments, last, start = [], None, None
+    for line in Path(log).read_text().splitlines():
+        if line.startswith("# "):
+            if last is not None:
+                segments.append(last)
+            last, start = None, None
+            continue
+        m = re.match(r"t = ([0-9.e+-]+) s .* ([0-9.e+-]+) core-s per simulated s", line)
+        if m:
+            t, c = float(m.group(1)), float(m.group(2))
+            if start is None:
+                start = t - 1e-3
+            last = (t - start, c)
+    if last is not None:
+        segments.append(last)
+    total = sum(s for s, _ in segments)
+    if total <= 0:
+        return float("nan"), 0.0
+    return sum(s * c for s, c in segments) / total, total
+
+
+def fluid_profiles(pvd, start, bottom, height):
+    """Channelling ratio and radial voidage over the bed (bottom < x < bottom + height),
+    averaged over the fluid frames at t >= start. Cell values (the mean of their
+    vertices), weighted by cell volume."""
+    import pyvista as pv
+    col = read_pvd(pvd).subset(start_time=start)
+    ratios, outer_u, core_u = [], [], []
+    edges = np.linspace(0, campaign.RADIUS, RADIAL_BINS + 1)
+    eps_sum = np.zeros(RADIAL_BINS)
+    uax_sum = np.zeros(RADIAL_BINS)
+    vol_sum = np.zeros(RADIAL_BINS)
+    for files in col.files:
+        mesh = pv.merge([pv.read(str(f)) for f in files]) if len(files) > 1 else pv.read(
+            str(files[0]))
+        cells = mesh.point_data_to_cell_data()
+        vol = mesh.compute_cell_sizes(length=False, area=False, volume=True)["Volume"]
+        c = mesh.cell_centers().points
+        r = np.hypot(c[:, 1], c[:, 2])
+        inside = (c[:, 0] > bottom) & (c[:, 0] < bottom + height)
+        u = cells.cell_data["velocity"][:, 0]
+        eps = cells.cell_data["void_fraction"]
+        outer = inside & (r > RING * campaign.RADIUS)
+        core = inside & (r <= RING * campaign.RADIUS)
+        uo = np.sum(u[outer] * vol[outer]) / np.sum(vol[outer])
+        uc = np.sum(u[core] * vol[core]) / np.sum(vol[core])
+        outer_u.append(uo)
+        core_u.append(uc)
+        ratios.append(uo / uc)
+        b = np.clip(np.digitize(r, edges) - 1, 0, RADIAL_BINS - 1)
+        for k in range(RADIAL_BINS):
+            s = inside & (b == k)
+            eps_sum[k] += np.sum(eps[s] * vol[s])
+            uax_sum[k] += np.sum(u[s] * vol[s])
+            vol_sum[k] += np.sum(vol[s])
+    with np.errstate(invalid="ignore"):
+        profile = {"r_m": 0.5 * (edges[1:] + edges[:-1]), "eps": eps_sum / vol_sum,
+                   "u_x_m_s": uax_sum / vol_sum}
+    return {"frames": len(col), "ratio": float(np.mean(outer_u) / np.mean(core_u))
+            if ratios else float("nan"), "ratio_std": float(np.std(ratios)) if ratios
+            else float("nan"), "u_outer": float(np.mean(outer_u)) if ratios else
+            float("nan"), "u_core": float(np.mean(core_u)) if ratios else float("nan"),
+            "profile": profile}
+
+
+def particle_support(pvd, start, particle):
+    """What carries the bed, averaged over the particle frames at t >= start:
+    share = sum over particles of (fluid force - buoyancy) along +x, over their buoyant
+    weight sum (rho_p - rho_f) V_p g. 1 when the flow carries the whole bed; below 1 by the
+    share that the distributor and the walls carry. The pressure drop times the section,
+    over the same weight, differs from it by what the fluid's own momentum balance does
+    not return (model A: -eps grad p against the particles' -V_p grad p)."""
+    import pyvista as pv
+    col = read_pvd(pvd).subset(start_time=start)
+    shares = []
+    for files in col.files:
+        fx, w = 0.0, 0.0
+        for f in files:
+            m = pv.read(str(f))
+            if m.n_points == 0:
+                continue
+            d = np.asarray(m.point_data["diameter"])
+            fx += float(np.sum(m.point_data["fluid_force"][:, 0]
+                               - m.point_data["buoyancy_force"][:, 0]))
+            w += float(np.sum((particle.density - campaign.RHO_F) * math.pi * d**3 / 6
+                              * campaign.G))
+        if w > 0:
+            shares.append(fx / w)
+    return {"frames": len(shares), "share": float(np.mean(shares)) if shares else
+            float("nan"), "share_std": float(np.std(shares)) if shares else float("nan")}
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("run", choices=sorted(campaign.RUNS_BY_NAME))
+    p.add_argument("--window", type=float, default=5.0)
+    p.add_argument("--min-transient", type=float, default=0.5)
+    p.add_argument("--no-frames", action="store_true", help="skip the .vtu analysis")
+    a = p.parse_args(argv)
+    run = campaign.RUNS_BY_NAME[a.run]
+    pt = run.particle
+    out = ROOT / "examples" / run.folder / f"output-{run.name}"
+    s = read_series(out / f"{run.name}_time_series.csv")
+    t = s["time"]
+    t_end = float(t[-1])
+    window = min(a.window, 0.5 * t_end)
+    st = find_pseudo_steady_state(t, s["bed_voidage"], window=window)
+    t_steady = st.time if st.reached else float("nan")
+    start = max(t_steady if st.reached else t_end - window, a.min_transient, t_end - window)
+    sel = t >= start - 1e-12
+    with open(ROOT / "doc/validation/predictions.csv") as f:
+        pred = next(r for r in csv.DictReader(f) if r["particle"] == pt.name
+                    and abs(float(r["U_m_s"]) - run.U) < 1e-9)
+    c, simulated = cost(out / "log.txt")
+    row = {
+        "run": run.name, "particle": pt.name, "U_m_s": run.U, "drag": run.drag,
+        "lift": "on" if run.lift else "off",
+        "dp_Pa": float(np.mean(s["pressure_drop_Pa"][sel])),
+        "dp_std_Pa": float(np.std(s["pressure_drop_Pa"][sel])),
+        "dp_expected_Pa": pt.buoyant_weight_per_area(campaign.AREA_MESH),
+        "eps": float(np.mean(s["bed_voidage"][sel])),
+        "eps_std": float(np.std(s["bed_voidage"][sel])),
+        "eps_drag_balance": float(pred[f"eps_{run.drag}"]),
+        "eps_rz_k": float(pred["eps_rz"]), "eps_rz_k1": float(pred["eps_rz_k1"]),
+        "t_steady_s": t_steady, "t_end_s": t_end, "core_s_per_sim_s": c,
+    }
+    extra = {"average_from_s": start, "window_s": window,
+             "dp_expected_circle_Pa": pt.buoyant_weight_per_area(campaign.AREA_CIRCLE),
+             "bed_height_m": float(np.mean(s["bed_height_m"][sel])),
+             "bed_height_std_m": float(np.std(s["bed_height_m"][sel])),
+             "eps_from_height": 1 - pt.volume / (campaign.AREA_MESH *
+                                                 float(np.mean(s["bed_height_m"][sel]))),
+             "simulated_s_in_log": simulated}
+    dest = ROOT / "doc/validation" / run.name
+    dest.mkdir(parents=True, exist_ok=True)
+    if not a.no_frames:
+        fluid_pvd = out / f"{run.name}.pvd"
+        if fluid_pvd.exists():
+            fp = fluid_profiles(fluid_pvd, start, campaign.DISTRIBUTOR_X,
+                                extra["bed_height_m"])
+            prof = fp.pop("profile")
+            extra["channelling"] = fp
+            with open(dest / "radial_profile.csv", "w") as f:
+                w = csv.writer(f, lineterminator="\n")
+                w.writerow(["r_m", "eps", "u_x_m_s"])
+                for k in range(RADIAL_BINS):
+                    w.writerow([f"{prof['r_m'][k]:.5f}", f"{prof['eps'][k]:.5f}",
+                                f"{prof['u_x_m_s'][k]:.5f}"])
+        part_pvd = out / f"{run.name}_particles.pvd"
+        if part_pvd.exists():
+            extra["fluid_support"] = particle_support(part_pvd, start, pt)
+    # The time series, every 10th fluid step (0.01 s), for the plots.
+    with open(dest / "time_series.csv", "w") as f:
+        w = csv.writer(f, lineterminator="\n")
+        keys = list(s)
+        w.writerow(keys)
+        for i in range(0, len(t), 10):
+            w.writerow([f"{s[k][i]:.6g}" for k in keys])
+    with open(dest / "summary_row.json", "w") as f:
+        json.dump({"row": row, "extra": extra}, f, indent=1)
+    print(json.dumps({"row": row, "extra": extra}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,85 @@
+"""The runs of issue 12's validation campaign (thesis Chapter 6) and their fixed data.
+
+One place for what every script of contrib/validation needs: the particles (thesis
+Table 6.4 and Appendix B.2), the liquid (Table 6.4), the column, and the list of runs
+(inlet velocity, drag law, lift). doc/validation.md explains the choices.
+"""
+
+import math
+from dataclasses import dataclass
+
+# Thesis Table 6.4: water at 30 C.
+RHO_F = 996.78  # kg/m3
+MU = 8.352e-4  # Pa s
+NU = 8.379e-7  # m2/s, MU / RHO_F rounded as in the run files
+G = 9.81
+RADIUS = 0.05  # m, the column (Table 6.4: D_b = 10 cm)
+AREA_CIRCLE = math.pi * RADIUS**2
+# subdivided_cylinder at initial refinement 2: a 16-sided section with its vertices on
+# the circle, area (16/2) R^2 sin(2 pi / 16) (the fluid solves on it).
+N_SIDES = 16
+AREA_MESH = 0.5 * N_SIDES * RADIUS**2 * math.sin(2 * math.pi / N_SIDES)
+DISTRIBUTOR_X = -0.45  # m, the floating wall of Appendix B.2
+COLUMN_HEIGHT = 1.0  # m, above the distributor (flows-through of Chapter 7: H / U)
+
+
+@dataclass(frozen=True)
+class Particle:
+    name: str
+    number: int
+    diameter: float  # m
+    density: float  # kg/m3
+    terminal_velocity: float  # m/s, measured (Table 6.2)
+    output_frequency: int  # fluid steps between outputs (Table 6.4: 0.10 s / 0.25 s)
+    time_end: float  # s (Table 6.4: 20 s alumina, 35 s alginate)
+
+    @property
+    def volume(self):
+        return self.number * math.pi * self.diameter**3 / 6
+
+    @property
+    def mass(self):
+        return self.density * self.volume
+
+    def buoyant_weight_per_area(self, area):
+        """Eq. 6.35: N V_p (rho_p - rho_f) g / A (Pa)."""
+        return self.volume * (self.density - RHO_F) * G / area
+
+
+# Appendix B.2's alumina (0.003087 m, 3585.9 kg/m3: 3.999 kg); Table 6.4's alginate.
+ALUMINA = Particle("alumina", 72400, 0.003087, 3585.9, 0.4802, 100, 20.0)
+ALGINATE = Particle("alginate", 107960, 0.00266, 1029.0, 0.0303, 250, 35.0)
+PARTICLES = {p.name: p for p in (ALUMINA, ALGINATE)}
+
+
+@dataclass(frozen=True)
+class Run:
+    name: str
+    particle: Particle
+    U: float  # m/s
+    drag: str = "rong"
+    lift: bool = True
+
+    @property
+    def folder(self):
+        return "lsfb-" + self.particle.name
+
+
+def flow_rate_to_velocity(q_l_min):
+    return q_l_min / 60e3 / AREA_CIRCLE
+
+
+# Issue 12, runs 1-4 (flow rates of Table 6.3: 40, 57.5, 74 L/min; 2 and 5 L/min).
+RUNS = [
+    Run("alumina-U0.0849", ALUMINA, 0.0849),
+    Run("alumina-U0.1220", ALUMINA, 0.1220),
+    Run("alumina-U0.1570", ALUMINA, 0.157033),
+    Run("alumina-U0.1570-nolift", ALUMINA, 0.157033, lift=False),
+    Run("alumina-U0.1220-difelice", ALUMINA, 0.1220, drag="difelice"),
+    Run("alumina-U0.1220-beetstra", ALUMINA, 0.1220, drag="beetstra"),
+    Run("alumina-U0.1220-gidaspow", ALUMINA, 0.1220, drag="gidaspow"),
+    Run("alumina-U0.1220-gidaspow_lethe", ALUMINA, 0.1220, drag="gidaspow_lethe"),
+    Run("alginate-U0.00424", ALGINATE, 0.00424),
+    Run("alginate-U0.0106", ALGINATE, 0.0106),
+]
+RUNS_BY_NAME = {r.name: r for r in RUNS}

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Collects the analysed runs (analyse_run.py) into doc/validation/summary.csv and draws
+the campaign's plots (PNG in doc/validation/):
+
+- voidage.png: bed voidage against U/U_0, the runs with their standard deviation, and the
+  drag-balance and Richardson-Zaki curves (thesis Fig. 6.9);
+- pressure_drop.png: the pressure drop against time of every run, with its buoyant
+  weight per unit area (thesis Fig. 6.7);
+- radial_profiles.png: radial voidage and axial velocity in the bed, with and without lift;
+- mixing.png: the NNM and Doucet indices against the number of flows-through, where a run
+  has doc/validation/<run>/mixing.csv (eunoe-post mixing).
+"""
+
+import csv
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import campaign  # noqa: E402
+from analyse_run import SUMMARY_COLUMNS  # noqa: E402
+
+ROOT = HERE.parent.parent
+DOC = ROOT / "doc/validation"
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = []
+    for run in campaign.RUNS:
+        j = DOC / run.name / "summary_row.json"
+        if j.exists():
+            rows.append(json.loads(j.read_text())["row"])
+    with open(DOC / "summary.csv", "w") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(SUMMARY_COLUMNS)
+        for r in rows:
+            w.writerow([r[c] if isinstance(r[c], str) else f"{r[c]:.6g}"
+                        for c in SUMMARY_COLUMNS])
+    print(f"{DOC / 'summary.csv'}: {len(rows)} run(s)")
+
+    # Voidage against U/U_0.
+    curves = read_csv(DOC / "curves.csv")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, pt in zip(axes, (campaign.ALUMINA, campaign.ALGINATE)):
+        c = [r for r in curves if r["particle"] == pt.name]
+        x = np.array([float(r["U_over_U0"]) for r in c])
+        for key, label, style in (("eps_rong", "drag balance, Rong", "-"),
+                                  ("eps_difelice", "drag balance, Di Felice", "--"),
+                                  ("eps_beetstra", "drag balance, Beetstra", "-."),
+                                  ("eps_gidaspow", "drag balance, Gidaspow", ":"),
+                                  ("eps_gidaspow_lethe", "drag balance, Gidaspow / eps "
+                                   "(Lethe)", (0, (1, 3))),
+                                  ("eps_rz", "Richardson-Zaki, k (Eq. 5.4)", "-"),
+                                  ("eps_rz_k1", "Richardson-Zaki, k = 1", "--")):
+            y = np.array([float(r[key]) for r in c])
+            ax.plot(x, y, style, lw=1.2 if "rz" in key else 1.0, label=label,
+                    color="0.5" if "rz" in key else None)
+        mine = [r for r in rows if r["particle"] == pt.name]
+        for r in mine:
+            mk = {"rong": "o", "difelice": "s", "beetstra": "^", "gidaspow": "D",
+                  "gidaspow_lethe": "v"}[r["drag"]]
+            ax.errorbar(r["U_m_s"] / pt.terminal_velocity, r["eps"], yerr=r["eps_std"],
+                        fmt=mk, color="k" if r["lift"] == "on" else "r", ms=5,
+                        label=f"Eunoe {r['drag']}, lift {r['lift']}")
+        ax.set_xlabel("U / U_0")
+        ax.set_ylabel("bed voidage")
+        ax.set_title(f"{pt.name} ({pt.diameter * 1e3:.2f} mm, {pt.density:.0f} kg/m3)")
+        ax.set_xlim(0.1, 0.4)
+        handles, labels = ax.get_legend_handles_labels()
+        uniq = dict(zip(labels, handles))
+        ax.legend(uniq.values(), uniq.keys(), fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(DOC / "voidage.png", dpi=120)
+    plt.close(fig)
+
+    # Pressure drop against time.
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    for run in campaign.RUNS:
+        ts = DOC / run.name / "time_series.csv"
+        if not ts.exists():
+            continue
+        s = read_csv(ts)
+        t = np.array([float(r["time"]) for r in s])
+        dp = np.array([float(r["pressure_drop_Pa"]) for r in s])
+        expected = run.particle.buoyant_weight_per_area(campaign.AREA_MESH)
+        line, = ax.plot(t, dp / expected, lw=0.8, label=run.name)
+    ax.axhline(1.0, color="k", lw=1, label="buoyant weight / mesh section (Eq. 6.35)")
+    ax.axhline(campaign.AREA_MESH / campaign.AREA_CIRCLE, color="k", ls=":", lw=1,
+               label="buoyant weight / circle (thesis's 3607 Pa)")
+    ax.set_ylim(0.8, 1.1)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("pressure drop / buoyant weight per area")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(DOC / "pressure_drop.png", dpi=120)
+    plt.close(fig)
+
+    # Radial profiles.
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    any_profile = False
+    for run in campaign.RUNS:
+        pr = DOC / run.name / "radial_profile.csv"
+        if not pr.exists():
+            continue
+        any_profile = True
+        s = read_csv(pr)
+        r = np.array([float(x["r_m"]) for x in s]) / campaign.RADIUS
+        axes[0].plot(r, [float(x["eps"]) for x in s], "o-", ms=3, label=run.name)
+        axes[1].plot(r, [float(x["u_x_m_s"]) for x in s], "o-", ms=3, label=run.name)
+    if any_profile:
+        axes[0].set_ylabel("void fraction (bed region)")
+        axes[1].set_ylabel("axial fluid velocity u_x (m/s)")
+        for ax in axes:
+            ax.set_xlabel("r / R")
+            ax.axvline(0.8, color="0.6", lw=0.8)
+            ax.legend(fontsize=7)
+            ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(DOC / "radial_profiles.png", dpi=120)
+    plt.close(fig)
+
+    # Mixing.
+    mixing = [(run, DOC / run.name / "mixing.csv") for run in campaign.RUNS]
+    mixing = [(run, m) for run, m in mixing if m.exists()]
+    if mixing:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for run, m in mixing:
+            s = read_csv(m)
+            keys = [k for k in s[0] if k.startswith("nnm_") and "raw" not in k] + ["doucet"]
+            n = np.array([float(r["n_flows"]) for r in s])
+            for k in keys:
+                ax.plot(n, [float(r[k]) for r in s], label=f"{run.name}: {k}")
+        ax.axhline(0.9, color="0.5", ls=":", lw=1)
+        ax.set_xlabel("number of flows-through (U t / H, H = 1.0 m)")
+        ax.set_ylabel("mixing index")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(DOC / "mixing.png", dpi=120)
+        plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

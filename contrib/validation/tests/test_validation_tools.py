@@ -1,0 +1,95 @@
+"""Tests of the validation campaign's tools (contrib/validation, issue 12)."""
+
+import csv
+import math
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+import campaign  # noqa: E402
+from analyse_run import cost  # noqa: E402
+from spread_bed import spread_bed  # noqa: E402
+
+ROOT = HERE.parent.parent.parent
+
+
+@pytest.mark.parametrize("particle,eps", [(campaign.ALUMINA, 0.5235),
+                                          (campaign.ALUMINA, 0.6872),
+                                          (campaign.ALGINATE, 0.5076)])
+def test_spread_bed_is_a_bed_of_that_voidage_without_overlap(particle, eps):
+    d = particle.diameter
+    x, h = spread_bed(particle.number, d, eps, campaign.RADIUS, campaign.DISTRIBUTOR_X,
+                      campaign.N_SIDES, seed=3)
+    assert x.shape == (particle.number, 3)
+    # No two spheres overlap (to round-off).
+    dist, _ = cKDTree(x).query(x, k=2)
+    assert dist[:, 1].min() >= d * (1 - 1e-9)
+    # Every sphere lies inside the polygonal section's inscribed circle and between the
+    # distributor and the top of the bed; over the mesh's section the bed's solid
+    # fraction is 1 - eps.
+    r_in = campaign.RADIUS * math.cos(math.pi / campaign.N_SIDES)
+    assert np.hypot(x[:, 1], x[:, 2]).max() + d / 2 <= r_in
+    assert x[:, 0].min() - d / 2 >= campaign.DISTRIBUTOR_X - 1e-12
+    assert x[:, 0].max() + d / 2 <= campaign.DISTRIBUTOR_X + h + 1e-12
+    solid = particle.volume / (campaign.AREA_MESH * h)
+    assert solid == pytest.approx(1 - eps, rel=1e-12)
+    # Spread over the whole height: each fifth of it holds a fifth of the particles
+    # (within 8 %: the lattice's layers are discrete).
+    counts, _ = np.histogram(x[:, 0], bins=5, range=(campaign.DISTRIBUTOR_X,
+                                                      campaign.DISTRIBUTOR_X + h))
+    assert np.all(np.abs(counts / (particle.number / 5) - 1) < 0.08)
+
+
+def test_spread_bed_refuses_a_bed_denser_than_its_lattices():
+    with pytest.raises(ValueError, match="do not fit"):
+        spread_bed(50000, 0.003, 0.3, 0.05, 0.0)  # solid 0.7 > pi sqrt(3) / 8 = 0.68
+
+
+def test_cost_weights_each_invocation_by_its_simulated_time(tmp_path):
+    log = tmp_path / "log.txt"
+    lines = ["# eunoe-fluid-particles a.prm (restart: False)"]
+    lines += [f"t = {0.001 * k:g} s  step {k}  particles 10  Newton 2  {c} core-s per "
+              f"simulated s  ETA 1 s" for k, c in ((1, 900), (2, 1000))]
+    lines += ["# eunoe-fluid-particles a.continue.prm (restart: True)"]
+    lines += [f"t = {0.002 + 0.001 * k:g} s  step {k}  particles 10  Newton 2  {c} core-s "
+              f"per simulated s  ETA 1 s" for k, c in ((1, 3000), (2, 2500), (3, 2000),
+                                                       (4, 2000))]
+    log.write_text("\n".join(lines) + "\n")
+    c, simulated = cost(log)
+    # 2 ms at 1000, then 4 ms at 2000 (each invocation's last line is its average).
+    assert simulated == pytest.approx(0.006)
+    assert c == pytest.approx((0.002 * 1000 + 0.004 * 2000) / 0.006)
+
+
+def test_run_files_agree_with_the_campaign_and_its_predictions():
+    with open(ROOT / "doc/validation/predictions.csv") as f:
+        pred = list(csv.DictReader(f))
+    for run in campaign.RUNS:
+        text = (ROOT / "examples" / run.folder / f"{run.name}.prm").read_text()
+
+        def value(key):
+            m = re.search(r"^\s*set " + re.escape(key) + r"\s*=\s*(\S+)", text, re.M)
+            assert m, (run.name, key)
+            return m.group(1)
+
+        assert value("drag model") == run.drag
+        assert value("saffman lift force") == ("true" if run.lift else "false")
+        inlet = re.search(r"subsection u\s+set Function expression\s*=\s*(\S+)", text)
+        assert float(inlet.group(1)) == pytest.approx(run.U)
+        assert int(value("number of particles")) == run.particle.number
+        assert float(value("diameter")) == run.particle.diameter
+        row = next(r for r in pred if r["particle"] == run.particle.name
+                   and abs(float(r["U_m_s"]) - run.U) < 1e-9)
+        m = re.search(r"drag-balance height \(voidage\s+([0-9.]+)\)", text.replace("\n#", ""))
+        assert m, run.name
+        assert float(m.group(1)) == pytest.approx(float(row[f"eps_{run.drag}"]), abs=1e-4)
+        # The buoyant weight per unit area of the run (Eq. 6.35) agrees with the
+        # bed-expansion tool's for the circle.
+        assert run.particle.buoyant_weight_per_area(campaign.AREA_CIRCLE) == pytest.approx(
+            float(row["dp_Pa"]), rel=2e-3)
