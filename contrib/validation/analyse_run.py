@@ -38,7 +38,7 @@ SUMMARY_COLUMNS = ["run", "particle", "U_m_s", "drag", "lift", "dp_Pa", "dp_std_
                    "dp_expected_Pa", "eps", "eps_std", "eps_drag_balance", "eps_rz_k",
                    "eps_rz_k1", "t_steady_s", "t_end_s", "core_s_per_sim_s"]
 RING = 0.8  # channelling: outer ring r > 0.8 R (issue 12)
-RADIAL_BINS = 10
+RADIAL_BINS = 5  # 1 cm rings: the 6 x 16 section's cell centres lie at scattered radii
 
 
 def read_series(path):
@@ -79,7 +79,7 @@ def fluid_profiles(pvd, start, bottom, height):
     vertices), weighted by cell volume."""
     import pyvista as pv
     col = read_pvd(pvd).subset(start_time=start)
-    ratios, outer_u, core_u = [], [], []
+    ratios, outer_u, core_u, outer_s, core_s = [], [], [], [], []
     edges = np.linspace(0, campaign.RADIUS, RADIAL_BINS + 1)
     eps_sum = np.zeros(RADIAL_BINS)
     uax_sum = np.zeros(RADIAL_BINS)
@@ -98,8 +98,13 @@ def fluid_profiles(pvd, start, bottom, height):
         core = inside & (r <= RING * campaign.RADIUS)
         uo = np.sum(u[outer] * vol[outer]) / np.sum(vol[outer])
         uc = np.sum(u[core] * vol[core]) / np.sum(vol[core])
+        # The superficial velocity eps u: the share of the flow rate each region carries.
+        so = np.sum(eps[outer] * u[outer] * vol[outer]) / np.sum(vol[outer])
+        sc = np.sum(eps[core] * u[core] * vol[core]) / np.sum(vol[core])
         outer_u.append(uo)
         core_u.append(uc)
+        outer_s.append(so)
+        core_s.append(sc)
         ratios.append(uo / uc)
         b = np.clip(np.digitize(r, edges) - 1, 0, RADIAL_BINS - 1)
         for k in range(RADIAL_BINS):
@@ -114,7 +119,8 @@ def fluid_profiles(pvd, start, bottom, height):
             if ratios else float("nan"), "ratio_std": float(np.std(ratios)) if ratios
             else float("nan"), "u_outer": float(np.mean(outer_u)) if ratios else
             float("nan"), "u_core": float(np.mean(core_u)) if ratios else float("nan"),
-            "profile": profile}
+            "ratio_superficial": float(np.mean(outer_s) / np.mean(core_s)) if ratios
+            else float("nan"), "profile": profile}
 
 
 def particle_support(pvd, start, particle):

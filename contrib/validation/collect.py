@@ -49,6 +49,24 @@ def main():
             w.writerow([r[c] if isinstance(r[c], str) else f"{r[c]:.6g}"
                         for c in SUMMARY_COLUMNS])
     print(f"{DOC / 'summary.csv'}: {len(rows)} run(s)")
+    # The table of doc/validation.md (printed; the document adds the discussion).
+    print("| run | t (s) | dp (Pa) | dp / weight | eps | eps - drag balance | eps - RZ (k) "
+          "| eps - RZ (k=1) | channelling (outer/core u) | fluid carries | core-s per s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for run in campaign.RUNS:
+        j = DOC / run.name / "summary_row.json"
+        if not j.exists():
+            continue
+        d = json.loads(j.read_text())
+        r, x = d["row"], d["extra"]
+        ch = x.get("channelling", {}).get("ratio", float("nan"))
+        sup = x.get("fluid_support", {}).get("share", float("nan"))
+        print(f"| {r['run']} | {x['average_from_s']:.2f}-{r['t_end_s']:.2f} | "
+              f"{r['dp_Pa']:.0f} +- {r['dp_std_Pa']:.0f} | "
+              f"{r['dp_Pa'] / r['dp_expected_Pa']:.4f} | {r['eps']:.4f} +- "
+              f"{r['eps_std']:.4f} | {r['eps'] - r['eps_drag_balance']:+.4f} | "
+              f"{r['eps'] - r['eps_rz_k']:+.4f} | {r['eps'] - r['eps_rz_k1']:+.4f} | "
+              f"{ch:.2f} | {sup:.4f} | {r['core_s_per_sim_s']:.0f} |")
 
     # Voidage against U/U_0.
     curves = read_csv(DOC / "curves.csv")
@@ -65,7 +83,7 @@ def main():
                                   ("eps_rz", "Richardson-Zaki, k (Eq. 5.4)", "-"),
                                   ("eps_rz_k1", "Richardson-Zaki, k = 1", "--")):
             y = np.array([float(r[key]) for r in c])
-            ax.plot(x, y, style, lw=1.2 if "rz" in key else 1.0, label=label,
+            ax.plot(x, y, ls=style, lw=1.2 if "rz" in key else 1.0, label=label,
                     color="0.5" if "rz" in key else None)
         mine = [r for r in rows if r["particle"] == pt.name]
         for r in mine:
