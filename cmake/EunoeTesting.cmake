@@ -38,3 +38,22 @@ if(NOT MPIEXEC_EXECUTABLE)
   find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
   set(MPIEXEC_NUMPROC_FLAG "-np")
 endif()
+
+# eunoe_add_pytest(NAME <name> DIRECTORY <pytest folder> [TIMEOUT <s>])
+# One ctest case that runs a pytest suite of contrib/ with the project's virtual
+# environment <repo>/.venv (scripts/install-python-dependencies.sh). The interpreter is
+# looked up when the test runs (the venv may be made after configuring); pytest's exit
+# status is the case's, so one failing pytest test fails it. EUNOE_BINARY_DIR lets a test
+# find the programs in bin/.
+function(eunoe_add_pytest)
+  cmake_parse_arguments(T "" "NAME;DIRECTORY;TIMEOUT" "" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_test(NAME ${T_NAME}
+           COMMAND sh -c "if [ ! -x \"$0\" ]; then echo \"${T_NAME}: $0 not found: run scripts/install-python-dependencies.sh\" >&2; exit 1; fi; exec \"$0\" -m pytest -q -p no:cacheprovider -rs \"$1\""
+                   ${CMAKE_SOURCE_DIR}/.venv/bin/python ${T_DIRECTORY}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "EUNOE_SOURCE_DIR=${CMAKE_SOURCE_DIR};EUNOE_BINARY_DIR=${CMAKE_BINARY_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;MPLBACKEND=Agg")
+endfunction()

@@ -172,6 +172,14 @@ def main(argv=None):
         pred = next(r for r in csv.DictReader(f) if r["particle"] == pt.name
                     and abs(float(r["U_m_s"]) - run.U) < 1e-9)
     c, simulated = cost(out / "log.txt")
+    cpu_log = out / "cpu.txt"
+    if cpu_log.exists():
+        # CPU seconds of the run's process (utime + stime, sampled by the campaign's
+        # monitor) against its simulated time: the cost even when runs share the cores.
+        rows_cpu = [list(map(float, line.split())) for line in
+                    cpu_log.read_text().splitlines() if len(line.split()) == 3]
+        if len(rows_cpu) >= 2 and rows_cpu[-1][2] > rows_cpu[0][2]:
+            c = (rows_cpu[-1][1] - rows_cpu[0][1]) / (rows_cpu[-1][2] - rows_cpu[0][2])
     row = {
         "run": run.name, "particle": pt.name, "U_m_s": run.U, "drag": run.drag,
         "lift": "on" if run.lift else "off",

@@ -32,6 +32,20 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def finish(fig, axes, xlabel, ylabel, name):
+    """Labels, legend and grid on @p axes; saves @p fig as doc/validation/@p name."""
+    import matplotlib.pyplot as plt
+    for ax in axes:
+        ax.set_xlabel(xlabel)
+        if ylabel:
+            ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(DOC / name, dpi=120)
+    plt.close(fig)
+
+
 def main():
     import matplotlib
     matplotlib.use("Agg")
@@ -119,13 +133,7 @@ def main():
     ax.axhline(campaign.AREA_MESH / campaign.AREA_CIRCLE, color="k", ls=":", lw=1,
                label="buoyant weight / circle (thesis's 3607 Pa)")
     ax.set_ylim(0.8, 1.1)
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("pressure drop / buoyant weight per area")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(DOC / "pressure_drop.png", dpi=120)
-    plt.close(fig)
+    finish(fig, [ax], "t (s)", "pressure drop / buoyant weight per area", "pressure_drop.png")
 
     # Radial profiles.
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
@@ -143,13 +151,10 @@ def main():
         axes[0].set_ylabel("void fraction (bed region)")
         axes[1].set_ylabel("axial fluid velocity u_x (m/s)")
         for ax in axes:
-            ax.set_xlabel("r / R")
             ax.axvline(0.8, color="0.6", lw=0.8)
-            ax.legend(fontsize=7)
-            ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(DOC / "radial_profiles.png", dpi=120)
-    plt.close(fig)
+        finish(fig, axes, "r / R", None, "radial_profiles.png")
+    else:
+        plt.close(fig)
 
     # Mixing.
     mixing = [(run, DOC / run.name / "mixing.csv") for run in campaign.RUNS]
@@ -163,13 +168,8 @@ def main():
             for k in keys:
                 ax.plot(n, [float(r[k]) for r in s], label=f"{run.name}: {k}")
         ax.axhline(0.9, color="0.5", ls=":", lw=1)
-        ax.set_xlabel("number of flows-through (U t / H, H = 1.0 m)")
-        ax.set_ylabel("mixing index")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(DOC / "mixing.png", dpi=120)
-        plt.close(fig)
+        finish(fig, [ax], "number of flows-through (U t / H, H = 1.0 m)", "mixing index",
+               "mixing.png")
     return 0
 
 
