@@ -168,9 +168,7 @@ def main(argv=None):
     t_steady = st.time if st.reached else float("nan")
     start = max(t_steady if st.reached else t_end - window, a.min_transient, t_end - window)
     sel = t >= start - 1e-12
-    with open(ROOT / "doc/validation/predictions.csv") as f:
-        pred = next(r for r in csv.DictReader(f) if r["particle"] == pt.name
-                    and abs(float(r["U_m_s"]) - run.U) < 1e-9)
+    pred = campaign.prediction(run, ROOT / "doc/validation/predictions.csv")
     c, simulated = cost(out / "log.txt")
     cpu_log = out / "cpu.txt"
     if cpu_log.exists():

@@ -83,3 +83,13 @@ RUNS = [
     Run("alginate-U0.0106", ALGINATE, 0.0106),
 ]
 RUNS_BY_NAME = {r.name: r for r in RUNS}
+
+
+def prediction(run, path):
+    """The row of predictions.csv (@p path, make_runs.py) for @p run's particle and U."""
+    import csv
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["particle"] == run.particle.name and abs(float(r["U_m_s"]) - run.U) < 1e-9:
+                return r
+    raise SystemExit(f"{path}: no prediction for {run.name}: run make_runs.py")

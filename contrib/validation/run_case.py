@@ -13,8 +13,6 @@ In examples/lsfb-<particle>/:
 """
 
 import argparse
-import csv
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -22,17 +20,14 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import campaign  # noqa: E402
-from spread_bed import spread_bed  # noqa: E402
+from spread_bed import spread_bed, write_bed_csv  # noqa: E402
 
 ROOT = HERE.parent.parent
 
 
 def start_voidage(run):
-    with open(ROOT / "doc/validation/predictions.csv") as f:
-        for r in csv.DictReader(f):
-            if r["particle"] == run.particle.name and abs(float(r["U_m_s"]) - run.U) < 1e-9:
-                return float(r[f"eps_{run.drag}"])
-    raise SystemExit(f"run_case.py: no prediction for {run.name}: run make_runs.py")
+    row = campaign.prediction(run, ROOT / "doc/validation/predictions.csv")
+    return float(row[f"eps_{run.drag}"])
 
 
 def main(argv=None):
@@ -50,10 +45,7 @@ def main(argv=None):
         eps = start_voidage(run)
         x, h = spread_bed(run.particle.number, run.particle.diameter, eps, campaign.RADIUS,
                           campaign.DISTRIBUTOR_X, campaign.N_SIDES)
-        import numpy as np
-        tmp = bed.with_suffix(".tmp")
-        np.savetxt(tmp, x, delimiter=",", header="x,y,z", comments="", fmt="%.9e")
-        os.replace(tmp, bed)
+        write_bed_csv(bed, x)
         print(f"{bed.name}: {len(x)} particles over {h:.4f} m (eps {eps:.4f})")
     out = folder / f"output-{run.name}"
     restart = (out / "restart.cfd-dem.checkpoint").exists()

@@ -91,6 +91,15 @@ def _lattice_bed(n, d, r_max, lo, hi, rng, lattice):
     return chosen
 
 
+def write_bed_csv(path, centres):
+    """The centres as the CSV of `insertion method = file` (columns x, y, z), written to
+    a temporary file and renamed, so that no half-written bed is left."""
+    import os
+    tmp = str(path) + ".tmp"
+    np.savetxt(tmp, centres, delimiter=",", header="x,y,z", comments="", fmt="%.9e")
+    os.replace(tmp, path)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--number", type=int, required=True, help="number of particles")
@@ -112,10 +121,7 @@ def main(argv=None):
     except ValueError as e:
         print(f"spread_bed.py: {e}", file=sys.stderr)
         return 2
-    tmp = a.output + ".tmp"
-    np.savetxt(tmp, x, delimiter=",", header="x,y,z", comments="", fmt="%.9e")
-    import os
-    os.replace(tmp, a.output)
+    write_bed_csv(a.output, x)
     print(f"{a.number} particles over H = {h:.4f} m above x = {a.bottom} m "
           f"(eps = {a.voidage}) -> {a.output}")
     return 0
