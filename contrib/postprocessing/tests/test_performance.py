@@ -28,7 +28,7 @@ def test_100k_particles_per_frame(tmp_path):
     groups = {s: split_in_halves(cyl[:, k]) for k, s in enumerate(("r", "theta", "z"))}
     start = time.perf_counter()
     frame = read_particle_file(coll.files[1], 1.0)
-    nnm, lam, w, count = mixing_step(ref, frame, groups, "x", "cylindrical", [0, 1, 2])
+    nnm, lam, w, _, count = mixing_step(ref, frame, groups, "x", "cylindrical", [0, 1, 2])
     elapsed = time.perf_counter() - start
     print(f"100k-particle frame: {elapsed:.2f} s")
     assert count == n

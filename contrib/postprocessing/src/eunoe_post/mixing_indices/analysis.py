@@ -14,7 +14,7 @@ import numpy as np
 from ..geometry import component_names, coordinates, cylindrical, select_components
 from ..io import Collection, ParticleFrame, read_particle_file, read_pvd
 from ..progress import progress
-from .doucet import doucet_eigen, doucet_index
+from .doucet import doucet_index, doucet_spectrum
 from .flows_through import flows_through
 from .mixing_times import LEVELS, mixing_times
 from .nnm import N_NEIGHBOURS, nearest_neighbours, normalise_nnm, particle_indices_from_neighbours, split_in_halves
@@ -33,8 +33,9 @@ class MixingResult:
     nnm: dict[str, np.ndarray]               # Eq. 7.23
     doucet_lambda: np.ndarray
     doucet: np.ndarray                        # Eq. 7.24
-    doucet_eigenvectors: np.ndarray           # (T, d) |w_t|
+    doucet_eigenvectors: np.ndarray           # (T, d) |w_t|, NaN where not defined
     doucet_names: list[str]
+    doucet_gap: np.ndarray                    # (lambda_1 - lambda_2) / lambda_1 per output
     times_to_mix: dict[str, dict[float, float]] = field(default_factory=dict)
     doucet_principal: tuple[str, dict[str, int]] | None = None
     nnm_principal: tuple[str, str, dict[str, float]] | None = None
@@ -49,8 +50,9 @@ def _align(reference: ParticleFrame, frame: ParticleFrame) -> tuple[np.ndarray, 
 
 def mixing_step(reference: ParticleFrame, frame: ParticleFrame, groups: dict[str, np.ndarray],
                 axis: str, doucet_system: str, doucet_cols: list[int],
-                n_neighbours: int = N_NEIGHBOURS) -> tuple[dict[str, float], float, np.ndarray, int]:
-    """Raw NNM per split, lambda_t and |w_t| of one frame against the reference."""
+                n_neighbours: int = N_NEIGHBOURS) -> tuple[dict[str, float], float, np.ndarray, float, int]:
+    """Raw NNM per split, lambda_t, |w_t| (NaN where not defined) and the relative
+    eigenvalue gap of one frame against the reference, and the particles counted."""
     i_ref, i_fr = _align(reference, frame)
     pos = frame.positions[i_fr]
     nnm = {}
@@ -60,8 +62,8 @@ def mixing_step(reference: ParticleFrame, frame: ParticleFrame, groups: dict[str
     names = tuple(component_names(doucet_system)[c] for c in doucet_cols)
     x_t = coordinates(pos, doucet_system, axis)[:, doucet_cols]
     x_0 = coordinates(reference.positions[i_ref], doucet_system, axis)[:, doucet_cols]
-    lam, w = doucet_eigen(x_t, x_0, names)
-    return nnm, lam, w, len(i_ref)
+    lam, w, gap = doucet_spectrum(x_t, x_0, names)
+    return nnm, lam, w, gap, len(i_ref)
 
 
 def analyse_mixing(pvd: str | Path | Collection, reference_time: float, inlet_velocity: float,
@@ -89,14 +91,15 @@ def analyse_mixing(pvd: str | Path | Collection, reference_time: float, inlet_ve
     cols = select_components(doucet_system, doucet_components)
     names = [component_names(doucet_system)[c] for c in cols]
     raw = {s: [] for s in groups}
-    lams, ws, counts = [], [], []
+    lams, ws, gaps, counts = [], [], [], []
     for t, files in progress(list(zip(coll.times, coll.files)), label="mixing", enabled=show_progress):
         frame = ref if t == t0 else read_particle_file(files, t)
-        nnm, lam, w, n = mixing_step(ref, frame, groups, axis, doucet_system, cols, n_neighbours)
+        nnm, lam, w, gap, n = mixing_step(ref, frame, groups, axis, doucet_system, cols, n_neighbours)
         for s in groups:
             raw[s].append(nnm[s])
         lams.append(lam)
         ws.append(w)
+        gaps.append(gap)
         counts.append(n)
     raw_a = {s: np.array(v) for s, v in raw.items()}
     nnm_n = {s: np.asarray(normalise_nnm(v, v[0])) for s, v in raw_a.items()}
@@ -104,7 +107,7 @@ def analyse_mixing(pvd: str | Path | Collection, reference_time: float, inlet_ve
     doucet = np.asarray(doucet_index(lams_a, lams_a[0]))
     nf = flows_through(coll.times, t0, inlet_velocity, column_height)
     res = MixingResult(t0, coll.times.copy(), nf, np.array(counts), raw_a, nnm_n, lams_a, doucet,
-                       np.array(ws), names)
+                       np.array(ws), names, np.array(gaps))
     res.times_to_mix = {f"nnm_{s}": mixing_times(nf, v) for s, v in nnm_n.items()}
     res.times_to_mix["doucet"] = mixing_times(nf, doucet)
     res.doucet_principal = doucet_principal_component(doucet, res.doucet_eigenvectors, names)
@@ -123,13 +126,14 @@ def write_mixing_outputs(res: MixingResult, out_dir: str | Path) -> list[Path]:
         w = csv.writer(f)
         w.writerow(["time", "n_flows", "n_particles"] + [f"nnm_{s}" for s in splits]
                    + [f"nnm_raw_{s}" for s in splits] + ["doucet", "doucet_lambda"]
-                   + [f"doucet_w_{n}" for n in res.doucet_names])
+                   + [f"doucet_w_{n}" for n in res.doucet_names] + ["doucet_gap"])
         for k, t in enumerate(res.times):
             w.writerow([f"{t:.9g}", f"{res.n_flows[k]:.9g}", res.n_particles[k]]
                        + [f"{res.nnm[s][k]:.9g}" for s in splits]
                        + [f"{res.nnm_raw[s][k]:.9g}" for s in splits]
                        + [f"{res.doucet[k]:.9g}", f"{res.doucet_lambda[k]:.9g}"]
-                       + [f"{x:.9g}" for x in res.doucet_eigenvectors[k]])
+                       + [f"{x:.9g}" for x in res.doucet_eigenvectors[k]]
+                       + [f"{res.doucet_gap[k]:.9g}"])
     summary = {
         "reference_time": res.reference_time,
         "n_flows_to_mix": {k: {f"{round(100 * lv)}%": (None if np.isnan(v) else v) for lv, v in d.items()}

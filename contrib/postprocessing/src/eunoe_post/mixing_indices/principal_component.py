@@ -7,17 +7,25 @@ import numpy as np
 from .mixing_times import time_to_reach
 
 
+NO_COMPONENT = "none"
+
+
 def doucet_principal_component(index: np.ndarray, eigenvectors: np.ndarray, names: list[str],
                                level: float = 0.9) -> tuple[str, dict[str, int]]:
     """Frequency-based rule: over the outputs, count which component of |w_t| is the
     largest; if the index reaches ``level`` (90 %), count only up to that output.
-    Returns the most frequent component and the counts."""
+    Outputs where |w_t| is not defined (NaN: no eigenvalue gap, doucet_spectrum) are not
+    counted. Returns the most frequent component, or "none" when no output up to there
+    has a defined eigenvector, and the counts."""
     index = np.asarray(index, dtype=float)
     w = np.asarray(eigenvectors, dtype=float)
     hit = np.nonzero(index >= level)[0]
     end = int(hit[0]) + 1 if len(hit) else len(index)
-    largest = np.argmax(w[:end], axis=1)
-    counts = np.bincount(largest, minlength=len(names))
+    w = w[:end]
+    defined = ~np.isnan(w).any(axis=1)
+    if not defined.any():
+        return NO_COMPONENT, {n: 0 for n in names}
+    counts = np.bincount(np.argmax(w[defined], axis=1), minlength=len(names))
     return names[int(np.argmax(counts))], {n: int(c) for n, c in zip(names, counts)}
 
 
