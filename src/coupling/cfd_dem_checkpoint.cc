@@ -192,7 +192,9 @@ void CFDDEMSolver::read_coupled_checkpoint()
   const std::string part = part_name(r.filename, generation);
   fluid_prm.restart.filename = part;
   dem_prm.restart.restart = true;
-  dem_prm.restart.filename = part;
+  // The DEM's prefix is not taken under an output path (dem/io/checkpoint.h): its part
+  // of the coupled checkpoint is named with the fluid's output path in front.
+  dem_prm.restart.filename = fluid_prm.simulation_control.output_path + part;
 }
 
 void CFDDEMSolver::write_checkpoint()
@@ -214,7 +216,7 @@ void CFDDEMSolver::write_checkpoint()
   fluid->set_checkpoint_filename(part);
   fluid->write_checkpoint();
   dem::DEMParameters p = dem->parameters();
-  p.restart.filename = part;
+  p.restart.filename = output_path + part; // in the output path, beside the fluid's part
   dem->set_parameters(p);
   dem->checkpoint();
   std::string error;

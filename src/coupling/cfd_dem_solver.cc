@@ -4,6 +4,7 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/coupling/cfd_dem_solver.h>
 #include <eunoe/coupling/forces/fluid_at_particle.h>
+#include <eunoe/coupling/postprocessing/run_summary.h>
 #include <eunoe/dem/io/checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -95,13 +96,19 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
   const auto &sc = fluid_prm.simulation_control;
   if (prm.void_fraction.read_dem && !fluid_prm.restart.restart)
   {
-    const std::string ck =
-        dem::checkpoint_file_name(sc.output_path, prm.void_fraction.dem_file_name);
+    // Relative to the working folder, as Lethe's CFD-DEM reads it (the DEM wrote it at
+    // its restart/filename, also relative to the working folder: dem/io/checkpoint.h).
+    const std::string &prefix = prm.void_fraction.dem_file_name;
+    const std::string ck = dem::checkpoint_file_name(prefix);
     if (!std::filesystem::exists(ck))
-      core::throw_input_error(f, "void fraction/dem file name",
-                              "no DEM checkpoint '" + ck + "'",
-                              "the prefix of a checkpoint written by eunoe-particles in "
-                              "the output path");
+      core::throw_input_error(
+          f, "void fraction/dem file name",
+          "no DEM checkpoint '" + ck + "'" +
+              dem::misplaced_checkpoint_advice(
+                  prefix, "dem file name",
+                  dem::find_misplaced_checkpoint(prefix, {sc.output_path})),
+          "the prefix of a checkpoint written by eunoe-particles (its restart/filename), "
+          "relative to the folder the program runs in (as in Lethe)");
   }
   // The DEM runs coupling-frequency steps per fluid step; its output follows the
   // fluid's; its log is the coupling's progress line; it starts from the checkpoint.
@@ -419,6 +426,7 @@ void CFDDEMSolver::run()
   const double t0 = time();
   unsigned int steps = 0;
   double newton_total = 0, linear_total = 0;
+  RunSummary summary(area);
   const std::string series = sc.output_path + sc.output_name + "_time_series.csv";
   if (rank == 0)
   {
@@ -447,6 +455,7 @@ void CFDDEMSolver::run()
     auto t_out = Clock::now();
     {
       const BedState bed = bed_state();
+      summary.add(time(), bed);
       const unsigned long n = dem->n_global_particles();
       const double ke = dem->kinetic_energy();
       if (rank == 0)
@@ -488,6 +497,9 @@ void CFDDEMSolver::run()
               << " preconditioner set-up(s), " << reuses
               << " new Jacobian(s) kept an older one (linear solver/reuse preconditioner)"
               << std::endl;
+    const std::string prefix = sc.output_path + sc.output_name;
+    summary.print(std::cout, {prefix + ".pvd (fluid, ParaView)",
+                              prefix + "_particles.pvd (particles)", series});
   }
   // The DEM's and the fluid's own sections (subsection timer, type end or iteration).
   if (fluid_prm.timer.type != "none")
@@ -530,7 +542,6 @@ std::vector<Tensor<1, 3>> CFDDEMSolver::particle_force_density() const
       density[c][d] = sum[3 * c + d] / table.volume(c);
   return density;
 }
-
 
 double CFDDEMSolver::bed_bottom(const double mean_height) const
 {
@@ -577,6 +588,7 @@ BedState CFDDEMSolver::bed_state() const
   // bed, thesis 6.6.2.2) and blind to the few particles thrown above its surface (the
   // Python twin's bed_height(method = "mean")).
   b.height = 2 * (mean_height - b.bottom);
+  b.solid_volume = sums[2];
   const double g = gravity.norm();
   // Eq. 6.35 with each particle's mass: sum (m_p - rho_f V_p) g / A.
   b.analytic_drop = (sums[1] - rho_f * sums[2]) * g / area;

@@ -59,12 +59,17 @@ void DEMSolver::setup()
                             "at most 100 % (20 % or less recommended)");
   if (prm.restart.restart)
   {
-    const std::string ck =
-        checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename);
+    const std::string ck = checkpoint_file_name(prm.restart.filename);
     if (!std::filesystem::exists(ck))
-      core::throw_input_error(file, "restart/filename",
-                              "no checkpoint '" + ck + "' to restart from",
-                              "the prefix of an existing checkpoint in the output path");
+      core::throw_input_error(
+          file, "restart/filename",
+          "no checkpoint '" + ck + "' to restart from" +
+              misplaced_checkpoint_advice(
+                  prm.restart.filename, "filename",
+                  find_misplaced_checkpoint(prm.restart.filename,
+                                            {prm.simulation_control.output_path})),
+          "the prefix of an existing checkpoint, relative to the folder the program runs "
+          "in (as in Lethe)");
   }
 
   tria = std::make_unique<dealii::parallel::distributed::Triangulation<3>>(comm);
@@ -120,8 +125,7 @@ void DEMSolver::setup()
 
   if (prm.restart.restart)
   {
-    restart_from(
-        checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename));
+    restart_from(checkpoint_file_name(prm.restart.filename));
   }
   else
   {
@@ -483,9 +487,11 @@ void DEMSolver::checkpoint()
   h.lost = lost;
   h.output_entries = output.entries();
   records = NeighborSearch::collect_records(p, pairs, wall_contacts);
-  write_checkpoint(
-      comm, checkpoint_file_name(prm.simulation_control.output_path, prm.restart.filename),
-      h, p, records);
+  const std::string file = checkpoint_file_name(prm.restart.filename);
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  if (rank == 0 && !dir.empty())
+    core::create_directories(dir); // restart/filename = output_dem/dem
+  write_checkpoint(comm, file, h, p, records);
 }
 
 void DEMSolver::restart_from(const std::string &file)

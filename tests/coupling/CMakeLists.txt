@@ -24,6 +24,13 @@ if(TARGET eunoe-fluid-particles)
 endif()
 eunoe_add_test(NAME coupling_pressure_slope_voidage SOURCES pressure_slope_voidage.cc
                LIBRARIES coupling TIMEOUT 30)
+eunoe_add_test(NAME coupling_appendix_b_one_folder SOURCES appendix_b_one_folder.cc
+               LIBRARIES core TIMEOUT 400)
+if(TARGET eunoe-fluid-particles AND TARGET eunoe-particles)
+  add_dependencies(test_coupling_appendix_b_one_folder eunoe-fluid-particles eunoe-particles)
+endif()
+eunoe_add_test(NAME coupling_run_summary SOURCES run_summary.cc LIBRARIES coupling
+               TIMEOUT 30)
 eunoe_add_test(NAME coupling_fluidized_bed SOURCES fluidized_bed.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 400)
 eunoe_add_test(NAME coupling_force_output SOURCES force_output.cc LIBRARIES ${_coupling_libs}

@@ -25,7 +25,8 @@ std::string case_text(const std::string &path)
 {
   return packing_text(600, path,
                       "subsection restart\n  set checkpoint = false\n"
-                      "  set filename = insertion\nend\n",
+                      "  set filename = " +
+                          path + "insertion\nend\n", // relative to the working folder
                       300, 7000, 0.03, 0.06);
 }
 } // namespace

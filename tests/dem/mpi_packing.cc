@@ -28,12 +28,12 @@ int main(int argc, char **argv)
   if (rank == 0)
     std::filesystem::remove_all(dir);
   MPI_Barrier(MPI_COMM_WORLD);
-  auto restart = [](bool from_checkpoint)
+  auto restart = [&dir](bool from_checkpoint)
   {
     return std::string("subsection restart\n  set checkpoint = ") +
            (from_checkpoint ? "false" : "true") + "\n  set frequency = 12500\n" +
            "  set restart = " + (from_checkpoint ? "true" : "false") +
-           "\n  set filename = packing\nend\n";
+           "\n  set filename = " + dir + "packing\nend\n";
   };
   double h2, ke2;
   unsigned long n2, min_local;

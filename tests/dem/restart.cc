@@ -19,8 +19,11 @@ namespace fs = std::filesystem;
 int main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // The checkpoint's prefix is taken relative to the working folder (as in Lethe), so
+  // each run names its own folder in it.
   const std::string restart = "subsection restart\n  set checkpoint = true\n"
-                              "  set frequency = 4000\n  set filename = dem\nend\n";
+                              "  set frequency = 4000\n"
+                              "  set filename = output-restart-a/dem\nend\n";
   fs::remove_all("output-restart-a");
   fs::remove_all("output-restart-b");
   // Uninterrupted run: 8000 steps (insertions at 0 and 5000), checkpoint at 4000.
@@ -41,7 +44,7 @@ int main(int argc, char **argv)
   // Restarted run.
   const std::string restart_b = "subsection restart\n  set checkpoint = true\n"
                                 "  set frequency = 4000\n  set restart = true\n"
-                                "  set filename = dem\nend\n";
+                                "  set filename = output-restart-b/dem\nend\n";
   DEMSolver b(MPI_COMM_SELF);
   b.set_parameters(
       parameters_from(packing_text(500, "./output-restart-b/", restart_b), "b.prm"));

@@ -27,7 +27,8 @@ std::string case_text(const std::string &path, bool restart)
       packing_text(300, path,
                    std::string("subsection restart\n  set checkpoint = true\n"
                                "  set frequency = 8000\n  set restart = ") +
-                       (restart ? "true" : "false") + "\n  set filename = bed\nend\n",
+                       (restart ? "true" : "false") + "\n  set filename = " + path +
+                       "bed\nend\n", // the prefix is relative to the working folder
                    300, 5000, 0.03, 0.06);
   const std::string dynamic = "set load balance method = dynamic";
   text.replace(text.find(dynamic), dynamic.size(),

@@ -49,7 +49,8 @@ int main(int argc, char **argv)
     const double z0 = wall_z + r - static_overlap();
     {
       const std::string restart = "subsection restart\n  set checkpoint = true\n"
-                                  "  set frequency = 10000\n  set filename = dt\nend\n";
+                                  "  set frequency = 10000\n  set filename = " +
+                                  path + "dt\nend\n";
       DEMSolver a(MPI_COMM_SELF);
       a.set_parameters(parameters_from(sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0,
                                                             "no_resistance", wall + restart,
@@ -59,7 +60,8 @@ int main(int argc, char **argv)
       a.advance(10000);
     }
     const std::string restart = "subsection restart\n  set restart = true\n"
-                                "  set filename = dt\nend\n";
+                                "  set filename = " +
+                                path + "dt\nend\n";
     DEMSolver b(MPI_COMM_SELF);
     b.set_parameters(
         parameters_from(sphere_on_plane_text(z0, 0, 0, 0.5, 0.1, 0.0, "no_resistance",

@@ -53,6 +53,7 @@ struct BedState
   double analytic_drop = 0; ///< Eq. 6.35: the buoyant weight per unit area (Pa)
   double bottom = 0;        ///< the bed's bottom along -g (m): floating wall or mesh floor
   double height = 0;        ///< H = 2 (<h_p> - bottom) (m)
+  double solid_volume = 0;  ///< the particles' volume sum V_p (m^3)
   PressureSlopeFit slope;   ///< the voidage of Eq. 6.37 (Appendix C.2 fit)
 };
 

@@ -2,7 +2,9 @@
 #include <eunoe/dem/io/checkpoint.h>
 #include <eunoe/dem/particles/particle_packing.h>
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -67,9 +69,41 @@ void write_file(const std::string &file, const CheckpointHeader &h, std::uint64_
 }
 } // namespace
 
-std::string checkpoint_file_name(const std::string &output_path, const std::string &prefix)
+std::string checkpoint_file_name(const std::string &prefix)
 {
-  return output_path + prefix + ".checkpoint";
+  return prefix + ".checkpoint";
+}
+
+std::string find_misplaced_checkpoint(const std::string &prefix,
+                                      const std::vector<std::string> &output_paths)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string name = checkpoint_file_name(prefix);
+  for (const auto &dir : output_paths)
+    if (!dir.empty() && fs::is_regular_file(dir + name, ec))
+      return fs::path(dir + name).lexically_normal().string();
+  if (fs::path(prefix).is_absolute())
+    return "";
+  std::vector<std::string> found;
+  for (const auto &entry : fs::directory_iterator(".", ec))
+    if (entry.is_directory(ec) && fs::is_regular_file(entry.path() / name, ec))
+      found.push_back((entry.path() / name).lexically_normal().string());
+  std::sort(found.begin(), found.end()); // the same answer on every rank and machine
+  return found.empty() ? "" : found.front();
+}
+
+std::string misplaced_checkpoint_advice(const std::string &prefix, const std::string &key,
+                                        const std::string &misplaced)
+{
+  if (misplaced.empty())
+    return "";
+  const std::string suffix = ".checkpoint";
+  const std::string at = misplaced.substr(0, misplaced.size() - suffix.size());
+  return "; found '" + misplaced +
+         "' instead, where eunoe-particles wrote checkpoints under its output path before "
+         "2026-12-17: set '" +
+         key + " = " + at + "', or move the file to '" + checkpoint_file_name(prefix) + "'";
 }
 
 void write_checkpoint(MPI_Comm comm, const std::string &file, const CheckpointHeader &h,

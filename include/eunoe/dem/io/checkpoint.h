@@ -29,8 +29,24 @@ struct CheckpointHeader
   std::vector<std::pair<double, std::string>> output_entries; ///< the .pvd so far
 };
 
-/// The checkpoint file of a prefix: <output path><filename>.checkpoint
-std::string checkpoint_file_name(const std::string &output_path, const std::string &prefix);
+/// The checkpoint file of a prefix: <prefix>.checkpoint. The prefix (restart/filename;
+/// in a coupled run, void fraction/dem file name) is taken relative to the folder the
+/// program runs in, not under the output path, as Lethe's DEM writes and its CFD-DEM
+/// reads it: the thesis's B.1 (output path ./output_dem/) and B.2 (./output/), run in
+/// one folder, meet at ./dem.checkpoint (doc/dem.md, "Checkpoints").
+std::string checkpoint_file_name(const std::string &prefix);
+
+/// A checkpoint of @p prefix in the old layout, when there is none at
+/// checkpoint_file_name(prefix): eunoe-particles wrote <output path><prefix>.checkpoint
+/// until 2026-12-17. Looks under each of @p output_paths, then in the folders directly
+/// inside the working folder (B.1's ./output_dem/); returns the first found, or "".
+std::string find_misplaced_checkpoint(const std::string &prefix,
+                                      const std::vector<std::string> &output_paths);
+
+/// The advice for a missing checkpoint of @p prefix found at @p misplaced instead: what
+/// to set in @p key (or where to move the file). Empty when @p misplaced is empty.
+std::string misplaced_checkpoint_advice(const std::string &prefix, const std::string &key,
+                                        const std::string &misplaced);
 
 void write_checkpoint(MPI_Comm comm, const std::string &file,
                       const CheckpointHeader &header, const ParticleStorage &p,
