@@ -17,6 +17,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace eunoe::coupling
 {
@@ -122,6 +123,14 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
     gravity[d] = dem_prm.physical_properties.gravity[d];
   model_b = fluid_prm.vans.model == fluid::VANSModel::model_b;
   drag = closures::create_drag_model(prm.cfd_dem.drag_model, f);
+  // Accepted for Lethe's files, and named in the start-up list of keys with no effect:
+  // V_p div tau with tau = mu grad u is zero inside the Q1 cells (lap u = 0 on affine
+  // cells; Lethe's velocity Laplacian is zero there too).
+  if (prm.cfd_dem.shear_force)
+    dem_prm.keys_without_effect.push_back(
+        "cfd-dem/shear force (V_p div tau: zero with Q1 velocity, whose Laplacian "
+        "vanishes in the cells; doc/coupling.md \"Support budget\" measures what model "
+        "A leaves out)");
 }
 
 void CFDDEMSolver::setup()
@@ -135,6 +144,10 @@ void CFDDEMSolver::setup()
   eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
   exchange.reinit(table, rho_f, comm);
   solid.assign(table.n_cells(), 0.0);
+  pressure_model =
+      create_pressure_force_model(prm.cfd_dem.pressure_force_model, void_fraction, rho_f);
+  pressure_after_solve = !model_b && prm.cfd_dem.pressure_force &&
+                         prm.cfd_dem.pressure_force_model == "filtered";
   {
     // The column: its cross-section (volume over length along the stations' axis x,
     // exact for a prism such as the box or the polygonal Q1 cylinder), its floor along
@@ -164,6 +177,8 @@ void CFDDEMSolver::setup()
   dem->set_parameters(dem_prm);
   // Drag, lift, pressure, shear and buoyancy per particle, for the particle output.
   dem->keep_fluid_force_parts();
+  // The walls' contact forces for the support budget.
+  dem->keep_wall_forces();
   fluid->set_particle_force_density([this] { return particle_force_density(); });
   // The fluid force of the last fluid step, held constant over its DEM steps.
   dem->set_external_forces(
@@ -289,7 +304,11 @@ void CFDDEMSolver::evaluate_and_send()
   u_used.resize(n);
   f_explicit.resize(n);
   f_other.resize(n);
+  x_used.resize(n);
   const auto &c = prm.cfd_dem;
+  const bool pressure_now = c.pressure_force && !pressure_after_solve;
+  if (pressure_now)
+    pressure_model->update(solution);
   std::string bad_void_fraction;
   for (unsigned int k = 0; k < n; ++k)
   {
@@ -302,6 +321,7 @@ void CFDDEMSolver::evaluate_and_send()
     const double d = 2 * p.radius[k];
     const double V = closures::sphere_volume(d);
     v_used[k] = to_tensor(p.v[k]);
+    x_used[k] = Point3(p.x[k].x, p.x[k].y, p.x[k].z);
     u_used[k] = f.u;
     const Tensor<1, 3> s = f.u - v_used[k];
     // The laws take eps in (0, 1] (Lethe: min(eps, 1)); the projection may overshoot 1
@@ -314,15 +334,16 @@ void CFDDEMSolver::evaluate_and_send()
     Tensor<1, 3> lift, pressure, shear, buoyancy;
     if (c.saffman_lift_force)
       lift = closures::saffman_mei_force(s, f.vorticity, eps_p[k], d, rho_f, mu);
-    if (c.pressure_force)
-      pressure = -V * f.grad_p;
+    if (pressure_now)
+      pressure = pressure_model->force(cell, f.grad_p, V);
     // Shear force V_p div tau with tau = mu grad u: inside a Q1 cell on the trilinear
     // map lap u is zero on affine cells and a mesh artefact otherwise, so it is taken
     // as zero (doc/coupling.md); the key is accepted.
     (void)shear;
     if (c.buoyancy_force)
       buoyancy = -V * rho_f * gravity;
-    // Model A: F_pf = drag + lift (pressure and stress are in -eps grad p + div(eps tau));
+    // Model A: F_pf = drag + lift (pressure and stress are in -eps grad p + div(eps tau);
+    // the filtered pressure force is added after the solve, set_particle_forces);
     // model B: every fluid-particle force but buoyancy (the pressure is hydrostatic-free).
     f_explicit[k] = lift + (model_b ? pressure + shear : Tensor<1, 3>());
     f_other[k] = buoyancy + (model_b ? Tensor<1, 3>() : pressure + shear);
@@ -357,11 +378,21 @@ void CFDDEMSolver::set_particle_forces()
   auto &p = dem->coupling_particles();
   const unsigned int n = p.n_owned;
   const bool semi = prm.cfd_dem.drag_coupling == DragCoupling::semi_implicit;
-  Tensor<1, 3> to_fluid;
+  Tensor<1, 3> to_fluid, pressure_sum;
   slip_after.resize(n);
+  if (pressure_after_solve)
+    pressure_model->update(solution); // p_n+1, the pressure of -eps_n+1 grad p_n+1
   for (unsigned int k = 0; k < n; ++k)
   {
     const int cell = p.fluid_cell[k];
+    if (pressure_after_solve)
+    {
+      const Tensor<1, 3> pressure =
+          pressure_model->force(cell, Tensor<1, 3>(), closures::sphere_volume(diam[k]));
+      f_other[k] += pressure;
+      p.fluid_pressure[k] = to_vec3(pressure);
+    }
+    pressure_sum += to_tensor(p.fluid_pressure[k]);
     const double *N = &shape_N[8 * k];
     Tensor<1, 3> u;
     if (semi)
@@ -378,9 +409,102 @@ void CFDDEMSolver::set_particle_forces()
     p.fluid_drag[k] = to_vec3(drag_force);
   }
   for (unsigned int d = 0; d < 3; ++d)
+  {
     to_fluid[d] = dealii::Utilities::MPI::sum(to_fluid[d], comm);
+    pressure_sum[d] = dealii::Utilities::MPI::sum(pressure_sum[d], comm);
+  }
   balance.on_particles = to_fluid;
   balance.on_fluid = exchange.total_force_on_fluid(fluid->solution());
+  std::tie(balance.received_by_fluid, balance.on_constrained_rows) =
+      exchange.force_through_constraints(fluid->solution(), fluid->newton_constraints(),
+                                         fluid->dof_handler().locally_owned_dofs());
+  balance.pressure_on_particles = pressure_sum;
+  balance.solid = void_fraction.solid_volume_forces(eps_all, solution, rho_f, mu);
+}
+
+void CFDDEMSolver::check_identities() const
+{
+  // Newton's third law through the fluid's rows, and model A's pressure force returned
+  // through the filter (doc/coupling.md): both to round-off, whatever the bed touches.
+  const auto &b = balance;
+  const double scale = std::max(b.on_particles.norm(), 1e-300);
+  const double third_law =
+      (b.on_particles - b.received_by_fluid - b.on_constrained_rows).norm() / scale;
+  AssertThrow(third_law < 1e-10,
+              dealii::ExcMessage("exchange: particles " + std::to_string(scale) +
+                                 " N, fluid rows + constrained rows differ by " +
+                                 std::to_string(third_law) + " of it"));
+  if (pressure_after_solve && !prm.void_fraction.bound_void_fraction)
+  {
+    const double p = std::max(b.solid.pressure.norm(), 1e-300);
+    const double identity = (b.pressure_on_particles - b.solid.pressure).norm() / p;
+    AssertThrow(identity < 1e-10,
+                dealii::ExcMessage("model A's pressure force: the particles' sum differs "
+                                   "from -int (1 - eps) grad p by " +
+                                   std::to_string(identity) + " of it"));
+  }
+}
+
+double CFDDEMSolver::particle_momentum_up() const
+{
+  const auto &p = dem->particles();
+  const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
+  double s = 0;
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+    s += p.mass[k] * (p.v[k].x * up[0] + p.v[k].y * up[1] + p.v[k].z * up[2]);
+  return dealii::Utilities::MPI::sum(s, comm);
+}
+
+SupportBudget CFDDEMSolver::support_budget(const double pressure_drop) const
+{
+  SupportBudget b;
+  const auto &p = dem->particles();
+  const Tensor<1, 3> up = -gravity / std::max(gravity.norm(), 1e-300);
+  const dem::Vec3 u = to_vec3(up);
+  const double g = gravity.norm();
+  double s[4] = {0, 0, 0, 0}; // weight, fluid, distributor, walls
+  for (unsigned int k = 0; k < p.n_owned; ++k)
+  {
+    const double V = 4.0 / 3.0 * M_PI * p.radius[k] * p.radius[k] * p.radius[k];
+    s[0] += (p.mass[k] - rho_f * V) * g;
+    s[1] += dot(p.fluid_force[k] - p.fluid_buoyancy[k], u);
+  }
+  // The walls' mean contact force over the last fluid step's DEM steps. The distributor:
+  // floating walls and the mesh planes facing the bed from below (outward normal along
+  // g: the floor); every other wall (the column's side, a lid) is "walls".
+  const auto &geometry = dem->wall_set().geometry();
+  const auto &sums = dem->wall_force_sums();
+  const double steps = std::max<unsigned long>(1, dem->wall_force_steps());
+  for (std::size_t w = 0; w < sums.size() && w < geometry.size(); ++w)
+  {
+    const auto &wall = geometry[w];
+    const bool distributor = wall.kind == dem::WallGeometry::floating_plane ||
+                             (wall.kind == dem::WallGeometry::mesh_plane &&
+                              dot(wall.normal, u) < -0.5);
+    s[distributor ? 2 : 3] += dot(sums[w], u) / steps;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, s, 4, MPI_DOUBLE, MPI_SUM, comm);
+  b.weight = s[0];
+  b.fluid = s[1];
+  b.distributor = s[2];
+  b.walls = s[3];
+  b.momentum_rate = momentum_rate;
+  b.dp_area = pressure_drop * area;
+  b.constrained = balance.on_constrained_rows * up;
+  if (!model_b)
+  {
+    b.pressure_mismatch = (balance.pressure_on_particles - balance.solid.pressure) * up;
+    b.viscous_solid = balance.solid.viscous * up;
+  }
+  return b;
+}
+
+std::vector<ParticleSample> CFDDEMSolver::particle_samples() const
+{
+  std::vector<ParticleSample> out(std::min(x_used.size(), slip_after.size()));
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = {x_used[k], eps_p[k], slip_after[k], beta[k], diam[k]};
+  return out;
 }
 
 void CFDDEMSolver::step()
@@ -405,8 +529,15 @@ void CFDDEMSolver::step()
   set_particle_forces();
   timing.forces += seconds_since(t);
   check_particle_forces();
+#ifndef NDEBUG
+  check_identities();
+#endif
   t = Clock::now();
+  dem->reset_wall_forces();
+  const double momentum = particle_momentum_up();
   dem->advance(prm.cfd_dem.coupling_frequency);
+  momentum_rate =
+      (particle_momentum_up() - momentum) / fluid_prm.simulation_control.time_step;
   timing.dem += seconds_since(t);
 }
 
@@ -425,7 +556,10 @@ void CFDDEMSolver::run()
     // A restart keeps the rows up to the checkpoint's time (a run that went on past its
     // last checkpoint wrote more), so the file reads as that of the uninterrupted run.
     std::string kept =
-        "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J,bed_voidage\n";
+        "time,pressure_drop_Pa,bed_height_m,particles,kinetic_energy_J,bed_voidage,"
+        "buoyant_weight_N,fluid_carries_N,distributor_carries_N,walls_carry_N,"
+        "momentum_rate_N,dp_times_area_N,exchange_on_constrained_rows_N,"
+        "pressure_force_mismatch_N,viscous_on_solid_N\n";
     std::ifstream in(series);
     if (fluid->restarted() && in)
     {
@@ -438,6 +572,10 @@ void CFDDEMSolver::run()
     in.close();
     core::write_file_atomically(series, kept);
   }
+  // The final report's budget: the mean over the second half of this run's time.
+  SupportBudget mean;
+  unsigned int n_mean = 0;
+  const double t_mean = t0 + 0.5 * (sc.time_end - t0);
   while (time() < sc.time_end - 1e-9 * dt)
   {
     step();
@@ -449,10 +587,27 @@ void CFDDEMSolver::run()
       const BedState bed = bed_state();
       const unsigned long n = dem->n_global_particles();
       const double ke = dem->kinetic_energy();
+      const SupportBudget b = support_budget(bed.pressure_drop);
+      if (time() >= t_mean - 1e-9 * dt)
+      {
+        mean.weight += b.weight;
+        mean.fluid += b.fluid;
+        mean.distributor += b.distributor;
+        mean.walls += b.walls;
+        mean.momentum_rate += b.momentum_rate;
+        mean.dp_area += b.dp_area;
+        mean.constrained += b.constrained;
+        mean.pressure_mismatch += b.pressure_mismatch;
+        mean.viscous_solid += b.viscous_solid;
+        ++n_mean;
+      }
       if (rank == 0)
         std::ofstream(series, std::ios::app)
             << std::setprecision(10) << time() << ',' << bed.pressure_drop << ','
-            << bed.height << ',' << n << ',' << ke << ',' << bed.slope.voidage << '\n';
+            << bed.height << ',' << n << ',' << ke << ',' << bed.slope.voidage << ','
+            << b.weight << ',' << b.fluid << ',' << b.distributor << ',' << b.walls << ','
+            << b.momentum_rate << ',' << b.dp_area << ',' << b.constrained << ','
+            << b.pressure_mismatch << ',' << b.viscous_solid << '\n';
     }
     if (sc.output_frequency > 0 && fluid->step_number() % sc.output_frequency == 0)
       fluid->output_results();
@@ -488,6 +643,31 @@ void CFDDEMSolver::run()
               << " preconditioner set-up(s), " << reuses
               << " new Jacobian(s) kept an older one (linear solver/reuse preconditioner)"
               << std::endl;
+    if (n_mean > 0)
+    {
+      const double m = 1.0 / n_mean, w = mean.weight * m;
+      auto part = [&](const char *what, double v)
+      {
+        std::cout << "  " << std::left << std::setw(58) << what << std::right
+                  << std::setw(12) << std::setprecision(6) << v * m << " N  "
+                  << std::setw(8) << std::setprecision(4) << 100 * v * m / w << " %\n";
+      };
+      std::cout << "Support budget along -g, mean over t = " << std::setprecision(6)
+                << t_mean << " .. " << time() << " s (doc/coupling.md):\n";
+      part("buoyant weight of the bed", mean.weight);
+      part("carried by the fluid (fluid force - buoyancy)", mean.fluid);
+      part("carried by the distributor (floating walls, floor)", mean.distributor);
+      part("carried by the other walls", mean.walls);
+      part("particles' momentum rate", mean.momentum_rate);
+      part("pressure drop x section", mean.dp_area);
+      part("  of the exchange, taken by constrained rows (inlet)", mean.constrained);
+      part("  model A: particles' pressure force - (-int (1-eps) grad p)",
+           mean.pressure_mismatch);
+      part("  model A: viscous force on the solid volume (not given)", mean.viscous_solid);
+      part("weight - (dp x section + distributor + walls)",
+           mean.weight - mean.dp_area - mean.distributor - mean.walls);
+      std::cout << std::flush;
+    }
   }
   // The DEM's and the fluid's own sections (subsection timer, type end or iteration).
   if (fluid_prm.timer.type != "none")

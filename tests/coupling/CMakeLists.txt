@@ -28,3 +28,7 @@ eunoe_add_test(NAME coupling_fluidized_bed SOURCES fluidized_bed.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 400)
 eunoe_add_test(NAME coupling_force_output SOURCES force_output.cc LIBRARIES ${_coupling_libs}
                RANKS 2 TIMEOUT 200)
+eunoe_add_test(NAME coupling_exchange_identities SOURCES exchange_identities.cc
+               LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 300)
+eunoe_add_test(NAME coupling_lift_budget SOURCES lift_budget.cc
+               LIBRARIES ${_coupling_libs} TIMEOUT 900)

@@ -14,6 +14,7 @@
 #include <eunoe/closures/drag/drag_model.h>
 #include <eunoe/coupling/exchange/point_exchange.h>
 #include <eunoe/coupling/exchange/replicated_vector.h>
+#include <eunoe/coupling/forces/pressure_force_model.h>
 #include <eunoe/coupling/locate/fluid_cell_table.h>
 #include <eunoe/coupling/parameters/coupling_parameters.h>
 #include <eunoe/coupling/postprocessing/pressure_slope_voidage.h>
@@ -44,6 +45,47 @@ struct CouplingTimes
 struct MomentumBalance
 {
   dealii::Tensor<1, 3> on_fluid, on_particles;
+  /// The same exchange through the fluid's constraints: what its momentum rows receive
+  /// (the point terms assembled as the fluid assembles them, hanging nodes distributed
+  /// to their masters), and what the constrained rows take instead (a Dirichlet node:
+  /// the inlet; the normal part at a slip wall). on_particles = received + constrained.
+  dealii::Tensor<1, 3> received_by_fluid, on_constrained_rows;
+  /// The particles' pressure force (sum_p; N), and SolidVolumeForces of the step's
+  /// eps_n+1 and u_n+1, p_n+1. Model A with the filtered pressure force: pressure =
+  /// solid.pressure to round-off.
+  dealii::Tensor<1, 3> pressure_on_particles;
+  SolidVolumeForces solid;
+};
+
+/// Where the bed's buoyant weight goes (N, along -g; doc/coupling.md "Support budget"):
+/// weight = fluid + distributor + walls + momentum_rate, each particle's force summed
+/// (the walls' mean over the fluid step's DEM steps).
+struct SupportBudget
+{
+  double weight = 0;        ///< sum_p (m_p - rho_f V_p) |g|
+  double fluid = 0;         ///< sum_p (F_fluid,p - F_buoyancy,p) . up
+  double distributor = 0;   ///< floating walls and the mesh's floor (outward normal along g)
+  double walls = 0;         ///< every other wall (the column's side, a lid)
+  double momentum_rate = 0; ///< d/dt sum_p m_p v_p . up over the fluid step
+  double dp_area = 0;       ///< the pressure drop times the column's section
+  /// The exchange the fluid's constrained rows take (on_constrained_rows . up).
+  double constrained = 0;
+  /// Model A: the particles' pressure force minus -int (1 - eps_h) grad p (. up); zero
+  /// with the filtered pressure force. Model B: 0 (the pressure force is exchanged).
+  double pressure_mismatch = 0;
+  /// Model A: the viscous force on the solid volume, which the particles do not receive
+  /// (SolidVolumeForces::viscous . up). Model B: 0.
+  double viscous_solid = 0;
+};
+
+/// A particle as the last fluid step saw it (diagnostics and tests).
+struct ParticleSample
+{
+  dealii::Point<3> x;   ///< centre at the exchange (t_n)
+  double eps = 1;       ///< eps_h at the centre (min(eps, 1), as the drag law took it)
+  double slip = 0;      ///< |u_n+1(x_p) - v_p| of the drag
+  double beta = 0;      ///< the drag law's beta_p
+  double diameter = 0;  ///< d_p (m)
 };
 
 /// The bed's state of the time-series CSV (one fluid step; doc/coupling.md "Output").
@@ -113,6 +155,11 @@ public:
   /// the force they exchanged with the fluid (drag + lift; model B also pressure and
   /// shear), divided by the cell's volume. From the particles' force-part columns.
   std::vector<dealii::Tensor<1, 3>> particle_force_density() const;
+  /// The support budget now (collective): the walls' forces of the last fluid step's DEM
+  /// steps, @p pressure_drop (Pa) times the section.
+  SupportBudget support_budget(double pressure_drop) const;
+  /// This rank's owned particles as the last fluid step saw them.
+  std::vector<ParticleSample> particle_samples() const;
   /// Largest distance (m) of a particle centre outside its (clamped) cell.
   double max_outside_distance() const { return max_outside; }
 
@@ -135,7 +182,11 @@ private:
   double rho_f = 1000, mu = 1e-3;
   dealii::Tensor<1, 3> gravity;
   bool model_b = false;
+  std::unique_ptr<PressureForceModel> pressure_model;
+  /// Model A with the filtered pressure force: evaluated with p_n+1 after the solve.
+  bool pressure_after_solve = false;
   MomentumBalance balance;
+  double momentum_rate = 0; ///< of the last fluid step's DEM steps (N, along up)
   CouplingTimes timing;
   double max_outside = 0;
   // The column (from the cell table at set-up): cross-section, floor along -g, and
@@ -151,6 +202,7 @@ private:
   // Per owned particle, valid within one fluid step (the DEM does not reorder the
   // particles between the exchange and the drag).
   std::vector<Point3> units;                    ///< [p] unit point in its cell
+  std::vector<Point3> x_used;                   ///< [p] centre at the exchange
   std::vector<double> shape_N;                  ///< [p][8]
   std::vector<double> beta, eps_p, slip, diam;  ///< [p]
   std::vector<double> slip_after;               ///< [p] |u_n+1 - v| of the drag
@@ -170,6 +222,10 @@ private:
   void compute_void_fraction(bool initial);
   void evaluate_and_send();
   void set_particle_forces();
+  /// sum_p m_p v_p . up over the owned particles of all ranks (collective).
+  double particle_momentum_up() const;
+  /// debug builds: the exchange and the model-A pressure identities to round-off.
+  void check_identities() const;
   /// restart/restart: checks the coupled header and both parts, points the fluid and
   /// the DEM at the generation's files; InputError naming the file and restart/filename.
   void read_coupled_checkpoint();

@@ -57,6 +57,17 @@ public:
     p.keep_fluid_force_parts();
   }
 
+  /// The solver sums, at every step, the contact force each wall (mesh surfaces, then
+  /// floating walls: walls()) exerts on the owned particles (the coupling's support
+  /// budget; before setup()). A pure DEM run does not.
+  void keep_wall_forces() { wall_forces = true; }
+  /// Sum over the steps since the last reset_wall_forces() of each wall's contact force
+  /// on this rank's owned particles (N; divide by wall_force_steps() for the mean).
+  const std::vector<Vec3> &wall_force_sums() const { return wall_force_sum; }
+  unsigned long wall_force_steps() const { return wall_force_count; }
+  void reset_wall_forces();
+  const WallSet &wall_set() const { return walls; }
+
   // State and global diagnostics (collective where they reduce over ranks).
   const ParticleStorage &particles() const { return p; }
   /// The coupling writes its columns (fluid force, torque, cell) between advance() calls.
@@ -105,6 +116,9 @@ private:
   ParticleOutput output;
   ParticleStorage p;
   bool fluid_force_parts = false; ///< keep_fluid_force_parts() was called
+  bool wall_forces = false;       ///< keep_wall_forces() was called
+  std::vector<Vec3> wall_force_sum; ///< [wall] since reset_wall_forces()
+  unsigned long wall_force_count = 0;
   PairList pairs;
   WallContactList wall_contacts;
   RecordTable records;

@@ -4,6 +4,8 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <algorithm>
+
 namespace eunoe::coupling
 {
 using namespace dealii;
@@ -16,6 +18,14 @@ void PointExchange::reinit(const FluidCellTable &table, const double rho_f, MPI_
   inverse_density_ = 1.0 / rho_f;
   outgoing_.assign(Utilities::MPI::n_mpi_processes(comm), {});
   slot_.assign(table.n_cells(), -1);
+  types::global_dof_index n_dofs = 0;
+  for (unsigned int c = 0; c < table.n_cells(); ++c)
+    for (unsigned int i = 0; i < 32; ++i)
+      n_dofs = std::max(n_dofs, table.system_dof(c, i / 8, i % 8) + 1);
+  component_.assign(n_dofs, 3);
+  for (unsigned int c = 0; c < table.n_cells(); ++c)
+    for (unsigned int i = 0; i < 32; ++i)
+      component_[table.system_dof(c, i / 8, i % 8)] = i / 8;
   clear();
 }
 
@@ -169,5 +179,48 @@ Tensor<1, 3> PointExchange::total_force_on_fluid(const VectorType &solution) con
   for (unsigned int d = 0; d < 3; ++d)
     f[d] = Utilities::MPI::sum(f[d], comm_);
   return f;
+}
+
+std::pair<Tensor<1, 3>, Tensor<1, 3>>
+PointExchange::force_through_constraints(const VectorType &solution,
+                                         const AffineConstraints<double> &cn,
+                                         const IndexSet &owned) const
+{
+  // Received: the fluid's own path, deal.II's distribute_local_to_global into rows.
+  VectorType rows(owned, comm_);
+  assemble(solution, cn, rows, nullptr);
+  rows.compress(VectorOperation::add);
+  Tensor<1, 3> received, constrained;
+  for (const auto i : owned)
+    if (component_[i] < 3)
+      received[component_[i]] -= rows[i] / inverse_density_;
+  // Constrained: each row value (B u - G)_i the constraints move or drop.
+  for (std::size_t k = 0; k < cells_.size(); ++k)
+  {
+    const int c = cells_[k];
+    const double *B = &B_[64 * k], *G = &G_[24 * k];
+    for (unsigned int d = 0; d < 3; ++d)
+      for (unsigned int i = 0; i < 8; ++i)
+      {
+        const auto dof = table_->system_dof(c, d, i);
+        if (!cn.is_constrained(dof))
+          continue;
+        double Bu = 0;
+        for (unsigned int j = 0; j < 8; ++j)
+          Bu += B[8 * i + j] * solution[table_->system_dof(c, d, j)];
+        const double value = Bu - G[3 * i + d];
+        constrained[d] += value;
+        if (const auto *entries = cn.get_constraint_entries(dof))
+          for (const auto &[master, weight] : *entries)
+            if (component_[master] < 3)
+              constrained[component_[master]] -= weight * value;
+      }
+  }
+  for (unsigned int d = 0; d < 3; ++d)
+  {
+    received[d] = Utilities::MPI::sum(received[d], comm_);
+    constrained[d] = Utilities::MPI::sum(constrained[d], comm_);
+  }
+  return {received, constrained};
 }
 } // namespace eunoe::coupling

@@ -288,6 +288,23 @@ void FluidCellTable::shape(const int c, const Point<3> &unit, double N[8],
     dN[v] = JinvT * G[v];
 }
 
+double FluidCellTable::gauss_point(const int c, const unsigned int q, double N[8],
+                                   Tensor<1, 3> dN[8]) const
+{
+  const double g = 0.5 / std::sqrt(3.0);
+  const Point<3> u(q & 1 ? 0.5 + g : 0.5 - g, q & 2 ? 0.5 + g : 0.5 - g,
+                   q & 4 ? 0.5 + g : 0.5 - g);
+  Tensor<1, 3> G[8];
+  unit_shape(u, N, G);
+  Tensor<2, 3> J;
+  for (unsigned int v = 0; v < 8; ++v)
+    J += dealii::outer_product(vertices_[8 * c + v], G[v]);
+  const Tensor<2, 3> JinvT = dealii::transpose(dealii::invert(J));
+  for (unsigned int v = 0; v < 8; ++v)
+    dN[v] = JinvT * G[v];
+  return 0.125 * dealii::determinant(J);
+}
+
 CellLocation FluidCellTable::locate(const Point<3> &x, const int hint) const
 {
   if (hint < 0 || hint >= static_cast<int>(n_cells()))

@@ -1,6 +1,7 @@
 #include <eunoe/closures/drag/drag_model.h>
 #include <eunoe/closures/lift/saffman_mei.h>
 #include <eunoe/core/input_error.h>
+#include <eunoe/coupling/forces/pressure_force_model.h>
 #include <eunoe/coupling/parameters/coupling_parameters.h>
 
 #include <cmath>
@@ -72,7 +73,13 @@ void CFDDEMParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("shear force", "true", Patterns::Bool(),
                     "V_p div tau on each particle");
   prm.declare_entry("pressure force", "true", Patterns::Bool(),
-                    "-V_p grad p on each particle");
+                    "the pressure force on each particle (pressure force model)");
+  prm.declare_entry(
+      "pressure force model", "filtered", Patterns::Selection(pressure_force_model_selection()),
+      "filtered: -V_p times the mean over the particle's PCM cell of grad p through the "
+      "void fraction's filter (its smoothed L2 projection), so that the particles "
+      "together receive -int (1 - eps) grad p, what model A's fluid leaves to them; "
+      "centre_point: -V_p grad p at the particle's centre (the thesis's and Lethe's)");
   // Patterns::Integer(0) so that 0 reaches parse_parameters and gets its own message.
   prm.declare_entry("coupling frequency", "100", Patterns::Integer(0),
                     "DEM steps per fluid step: dt_DEM = dt_fluid / coupling frequency");
@@ -96,6 +103,7 @@ void CFDDEMParameters::parse_parameters(dealii::ParameterHandler &prm,
   buoyancy_force = prm.get_bool("buoyancy force");
   shear_force = prm.get_bool("shear force");
   pressure_force = prm.get_bool("pressure force");
+  pressure_force_model = prm.get("pressure force model");
   const long cf = prm.get_integer("coupling frequency");
   drag_coupling = prm.get("drag coupling") == "explicit" ? DragCoupling::explicit_drag
                                                          : DragCoupling::semi_implicit;

@@ -119,6 +119,115 @@ unsigned int VoidFractionProjection::project(const std::vector<double> &solid,
   return control.last_step();
 }
 
+void VoidFractionProjection::filter_pressure_gradient(const ReplicatedVector &solution,
+                                                      const double rho_f,
+                                                      std::vector<double> &cell_mean)
+{
+  const FluidCellTable &t = *table_;
+  if (gradient_[0].size() != rhs_.size())
+    for (unsigned int a = 0; a < 3; ++a)
+    {
+      gradient_rhs_[a].reinit(owned_, comm_);
+      gradient_[a].reinit(owned_, comm_); // zero: the first warm start
+      gradient_ghosted_[a].reinit(owned_, relevant_, comm_);
+    }
+  for (auto &r : gradient_rhs_)
+    r = 0;
+  Vector<double> local[3] = {Vector<double>(8), Vector<double>(8), Vector<double>(8)};
+  std::vector<types::global_dof_index> d(8);
+  double N[8];
+  Tensor<1, 3> dN[8];
+  for (std::size_t k = 0; k < cell_index_.size(); ++k)
+  {
+    const int c = cell_index_[k];
+    for (unsigned int a = 0; a < 3; ++a)
+      local[a] = 0;
+    for (unsigned int q = 0; q < 8; ++q)
+    {
+      const double JxW = t.gauss_point(c, q, N, dN);
+      Tensor<1, 3> gp;
+      for (unsigned int v = 0; v < 8; ++v)
+        gp += solution[t.system_dof(c, 3, v)] * dN[v];
+      for (unsigned int i = 0; i < 8; ++i)
+        for (unsigned int a = 0; a < 3; ++a)
+          local[a](i) += N[i] * rho_f * gp[a] * JxW;
+    }
+    for (unsigned int i = 0; i < 8; ++i)
+      d[i] = dofs_[8 * k + i];
+    for (unsigned int a = 0; a < 3; ++a)
+      constraints_.distribute_local_to_global(local[a], d, gradient_rhs_[a]);
+  }
+  for (unsigned int a = 0; a < 3; ++a)
+  {
+    gradient_rhs_[a].compress(VectorOperation::add);
+    const double norm = gradient_rhs_[a].l2_norm();
+    if (norm > 0)
+    {
+      SolverControl control(1000, tolerance * norm);
+      SolverCG<VectorType> cg(control);
+      cg.solve(matrix_, gradient_[a], gradient_rhs_[a], amg_);
+    }
+    else
+      gradient_[a] = 0;
+    constraints_.distribute(gradient_[a]);
+    gradient_ghosted_[a] = gradient_[a];
+  }
+  cell_mean.assign(3 * t.n_cells(), 0.0);
+  for (std::size_t k = 0; k < cell_index_.size(); ++k)
+  {
+    const int c = cell_index_[k];
+    const double inverse_volume = 1.0 / t.volume(c);
+    for (unsigned int a = 0; a < 3; ++a)
+    {
+      double m = 0;
+      for (unsigned int i = 0; i < 8; ++i)
+        m += gradient_ghosted_[a][dofs_[8 * k + i]] * weights_[8 * k + i];
+      cell_mean[3 * c + a] = m * inverse_volume;
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, cell_mean.data(), static_cast<int>(cell_mean.size()),
+                MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+SolidVolumeForces VoidFractionProjection::solid_volume_forces(
+    const ReplicatedVector &eps, const ReplicatedVector &solution, const double rho_f,
+    const double mu) const
+{
+  const FluidCellTable &t = *table_;
+  double sums[6] = {0, 0, 0, 0, 0, 0};
+  double N[8];
+  Tensor<1, 3> dN[8];
+  for (const int c : cell_index_)
+    for (unsigned int q = 0; q < 8; ++q)
+    {
+      const double JxW = t.gauss_point(c, q, N, dN);
+      double e = 0;
+      Tensor<1, 3> ge, gp, gu[3];
+      for (unsigned int v = 0; v < 8; ++v)
+      {
+        const double ev = eps[t.eps_dof(c, v)];
+        e += N[v] * ev;
+        ge += ev * dN[v];
+        gp += solution[t.system_dof(c, 3, v)] * dN[v];
+        for (unsigned int a = 0; a < 3; ++a)
+          gu[a] += solution[t.system_dof(c, a, v)] * dN[v];
+      }
+      for (unsigned int a = 0; a < 3; ++a)
+      {
+        sums[a] -= (1.0 - e) * rho_f * gp[a] * JxW;
+        sums[3 + a] += mu * (gu[a] * ge) * JxW;
+      }
+    }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 6, MPI_DOUBLE, MPI_SUM, comm_);
+  SolidVolumeForces f;
+  for (unsigned int a = 0; a < 3; ++a)
+  {
+    f.pressure[a] = sums[a];
+    f.viscous[a] = sums[3 + a];
+  }
+  return f;
+}
+
 double VoidFractionProjection::solid_volume(const VectorType &eps) const
 {
   // int (1 - eps_h) = sum_j (1 - eps_j) int phi_j (the partition of unity).

@@ -85,7 +85,7 @@ public:
 
   unsigned long add_wall_forces(ParticleStorage &p, WallContactList &contacts,
                                 const WallSet &walls, const ContactPropertyTable &table,
-                                double dt) const override
+                                double dt, Vec3 *wall_force) const override
   {
     const WallGeometry *geom = walls.geometry().data();
     unsigned long count = 0;
@@ -131,7 +131,10 @@ public:
       double fn;
       Vec3 ft;
       PWLaw::compute(pp, ri, p.mass[i], dn, vn, vt, contacts.hist[k], fn, ft);
-      p.force[i] += (-fn) * nrm + ft;
+      const Vec3 F = (-fn) * nrm + ft;
+      p.force[i] += F;
+      if (wall_force)
+        wall_force[contacts.wall[k]] += F;
       p.torque[i] +=
           ri * cross(nrm, ft) + Rolling::torque(pp, ri, fn, p.omega[i], zero, nrm, ri, 0.0);
     }

@@ -55,6 +55,16 @@ public:
   /// The total exchange force on the fluid (N), sum_K sum_i (B_K u - G_K)_i, from the
   /// fluid's own (ghosted) solution on the owners. Collective.
   dealii::Tensor<1, 3> total_force_on_fluid(const VectorType &solution) const;
+  /// The same force split by the fluid's constraints @p c (N): first, what its momentum
+  /// rows receive, the point terms assembled through @p c as the fluid assembles them
+  /// (into a vector with the locally owned @p owned dofs, hanging nodes distributed to
+  /// their masters) and summed per velocity component; second, what the constrained
+  /// rows take instead (a Dirichlet row: all of it; a row that @p c writes through
+  /// other dofs: the difference). Their sum is total_force_on_fluid(). Collective.
+  std::pair<dealii::Tensor<1, 3>, dealii::Tensor<1, 3>>
+  force_through_constraints(const VectorType &solution,
+                            const dealii::AffineConstraints<double> &c,
+                            const dealii::IndexSet &owned) const;
 
 private:
   static constexpr unsigned int record_size = 1 + 8 + 1 + 3;
@@ -67,6 +77,7 @@ private:
   std::vector<int> cells_;
   std::vector<double> B_, G_;
   std::vector<int> slot_; ///< [table cell] -> position in cells_, -1 none
+  std::vector<unsigned char> component_; ///< [global system dof] 0..2 u, 3 p
   void accumulate(const double *record);
 };
 } // namespace eunoe::coupling

@@ -12,9 +12,10 @@
 //     bound void fraction, l2 lower bound, l2 upper bound
 //   end
 //   subsection cfd-dem
-//     drag model, buoyancy force, shear force, pressure force, saffman lift force,
-//     coupling frequency (DEM steps per fluid step), drag coupling = semi_implicit |
-//     explicit
+//     drag model, buoyancy force, shear force, pressure force, pressure force model =
+//     filtered | centre_point (Eunoe's; forces/pressure_force_model.h), saffman lift
+//     force, coupling frequency (DEM steps per fluid step), drag coupling =
+//     semi_implicit | explicit
 //   end
 
 #include <deal.II/base/parameter_handler.h>
@@ -48,6 +49,8 @@ struct CFDDEMParameters
   std::string drag_model = "rong";
   bool buoyancy_force = true, shear_force = true, pressure_force = true;
   bool saffman_lift_force = false;
+  /// A name of pressure_force_model_selection() (forces/pressure_force_model.h).
+  std::string pressure_force_model = "filtered";
   unsigned int coupling_frequency = 100;
   DragCoupling drag_coupling = DragCoupling::semi_implicit;
 

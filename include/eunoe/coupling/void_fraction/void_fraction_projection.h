@@ -9,7 +9,10 @@
 // assembled and its AMG built once (the mesh does not move); a step is one right-hand
 // side from the per-cell solid volumes and a warm-started CG.
 
+#include <eunoe/coupling/exchange/replicated_vector.h>
 #include <eunoe/coupling/locate/fluid_cell_table.h>
+
+#include <deal.II/base/tensor.h>
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -19,10 +22,23 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <vector>
 
 namespace eunoe::coupling
 {
+/// Forces of the fluid on the solid volume of the smoothed void fraction (N).
+struct SolidVolumeForces
+{
+  /// -int (1 - eps_h) grad p dx: what model A's fluid leaves to the particles.
+  dealii::Tensor<1, 3> pressure;
+  /// int mu (grad u) grad eps_h dx: the viscous force on the solid volume, int (1 - eps_h)
+  /// div tau, in its weak form without the boundary term (zero where eps_h = 1 or the
+  /// velocity's normal gradient vanishes); model A's particles do not receive it (the
+  /// shear force is zero with Q1, doc/coupling.md).
+  dealii::Tensor<1, 3> viscous;
+};
+
 class VoidFractionProjection
 {
 public:
@@ -46,6 +62,22 @@ public:
   /// Relative tolerance of the CG solve.
   static constexpr double tolerance = 1e-12;
 
+  /// The void fraction's filter applied to the pressure gradient (doc/coupling.md,
+  /// "The pressure force"): G_h, the smoothed L2 projection of the dynamic pressure
+  /// gradient (this matrix, three right-hand sides (phi_i, rho_f d p_h / d x_a)), then
+  /// its mean over each cell with PCM's weights, (1 / |K|) sum_i G_i int_K phi_i, into
+  /// @p cell_mean[3 c + a] for every table cell c (the same on every rank). Summed over
+  /// the particles, -V_p cell_mean[K_p] is -int (1 - eps_h) grad p (the matrix is
+  /// symmetric and the PCM right-hand side of 1 - eps_h has the same weights), to the
+  /// CG tolerance. @p solution holds (u, p / rho_f) on the fluid's dofs. Collective.
+  void filter_pressure_gradient(const ReplicatedVector &solution, double rho_f,
+                                std::vector<double> &cell_mean);
+  /// SolidVolumeForces of the fields @p eps and @p solution (the same quadrature as
+  /// filter_pressure_gradient's right-hand sides). Collective.
+  SolidVolumeForces solid_volume_forces(const ReplicatedVector &eps,
+                                        const ReplicatedVector &solution, double rho_f,
+                                        double mu) const;
+
 private:
   MPI_Comm comm_ = MPI_COMM_WORLD;
   const FluidCellTable *table_ = nullptr;
@@ -59,5 +91,7 @@ private:
   std::vector<dealii::types::global_dof_index> dofs_; ///< [owned cell][8]
   std::vector<double> pcm_;
   double pcm_solid_ = 0;
+  std::array<VectorType, 3> gradient_rhs_, gradient_, gradient_ghosted_;
+
 };
 } // namespace eunoe::coupling

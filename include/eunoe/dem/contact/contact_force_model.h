@@ -22,11 +22,14 @@ public:
   /// (pairs with a ghost count as half).
   virtual double add_pair_forces(ParticleStorage &p, PairList &pairs,
                                  const ContactPropertyTable &table, double dt) const = 0;
-  /// Same for particle-wall contacts. Returns the number of wall contacts.
+  /// Same for particle-wall contacts. Returns the number of wall contacts. When
+  /// @p wall_force is not null, the contact force each wall exerts on the particles is
+  /// added to wall_force[w] (one entry per wall of @p walls; the coupling's support
+  /// budget): one add per contact, no call or allocation.
   virtual unsigned long add_wall_forces(ParticleStorage &p, WallContactList &contacts,
                                         const WallSet &walls,
-                                        const ContactPropertyTable &table,
-                                        double dt) const = 0;
+                                        const ContactPropertyTable &table, double dt,
+                                        Vec3 *wall_force = nullptr) const = 0;
   virtual std::string description() const = 0;
 };
 

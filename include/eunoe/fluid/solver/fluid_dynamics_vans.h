@@ -142,6 +142,13 @@ public:
   {
     return triangulation_;
   }
+  /// The homogeneous constraints of the Newton updates, through which every assembly
+  /// (the coupling's point terms too) writes its rows: hanging nodes, Dirichlet and
+  /// slip rows (the coupling's exchange check, CFDDEMSolver).
+  const dealii::AffineConstraints<double> &newton_constraints() const
+  {
+    return zero_constraints_;
+  }
   /// Ghosted solution: components u (0..dim-1), p kinematic (dim).
   const VectorType &solution() const { return present_solution_; }
   /// Ghosted void fraction at the present time level.
