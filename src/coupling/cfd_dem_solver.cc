@@ -478,9 +478,9 @@ SupportBudget CFDDEMSolver::support_budget(const double pressure_drop) const
   for (std::size_t w = 0; w < sums.size() && w < geometry.size(); ++w)
   {
     const auto &wall = geometry[w];
-    const bool distributor = wall.kind == dem::WallGeometry::floating_plane ||
-                             (wall.kind == dem::WallGeometry::mesh_plane &&
-                              dot(wall.normal, u) < -0.5);
+    const bool distributor =
+        wall.kind == dem::WallGeometry::floating_plane ||
+        (wall.kind == dem::WallGeometry::mesh_plane && dot(wall.normal, u) < -0.5);
     s[distributor ? 2 : 3] += dot(sums[w], u) / steps;
   }
   MPI_Allreduce(MPI_IN_PLACE, s, 4, MPI_DOUBLE, MPI_SUM, comm);
@@ -710,7 +710,6 @@ std::vector<Tensor<1, 3>> CFDDEMSolver::particle_force_density() const
       density[c][d] = sum[3 * c + d] / table.volume(c);
   return density;
 }
-
 
 double CFDDEMSolver::bed_bottom(const double mean_height) const
 {

@@ -275,9 +275,9 @@ void DEMSolver::compute_forces(double history_dt)
   contacts = contact_model->add_pair_forces(p, pairs, properties, history_dt);
   if (wall_forces && wall_force_sum.size() != walls.size())
     wall_force_sum.assign(walls.size(), Vec3());
-  n_wall_contacts = contact_model->add_wall_forces(
-      p, wall_contacts, walls, properties, history_dt,
-      wall_forces ? wall_force_sum.data() : nullptr);
+  n_wall_contacts =
+      contact_model->add_wall_forces(p, wall_contacts, walls, properties, history_dt,
+                                     wall_forces ? wall_force_sum.data() : nullptr);
   wall_force_count += wall_forces;
   if (external_forces)
     external_forces(p, time());

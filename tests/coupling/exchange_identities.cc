@@ -21,10 +21,10 @@ namespace
 {
 bool pressure_identity(const std::string &form)
 {
-  test::BoxCase c = test::falling_bed(
-      "  set vans model = modelA\n  set coupling frequency = 40\n"
-      "  set pressure force = true\n  set pressure force model = " +
-      form + "\n");
+  test::BoxCase c =
+      test::falling_bed("  set vans model = modelA\n  set coupling frequency = 40\n"
+                        "  set pressure force = true\n  set pressure force model = " +
+                        form + "\n");
   c.time_step = 2e-3;
   c.output_path = "./output-identities-" + form + "/";
   auto s = test::make_solver(c, form);
@@ -69,10 +69,10 @@ bool third_law(const std::string &model, const double z_min, const bool touches)
     const auto &b = s->momentum_balance();
     const double scale = b.on_particles.norm();
     const std::string at_step = name + ", step " + std::to_string(step);
-    ok &= test::check(at_step + ": |F_p - F_rows - F_constrained| / |F_p|",
-                      (b.on_particles - b.received_by_fluid - b.on_constrained_rows).norm() /
-                          scale,
-                      1e-12);
+    ok &= test::check(
+        at_step + ": |F_p - F_rows - F_constrained| / |F_p|",
+        (b.on_particles - b.received_by_fluid - b.on_constrained_rows).norm() / scale,
+        1e-12);
     const double axial = std::abs(b.on_constrained_rows[2]) / std::abs(b.on_particles[2]);
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::printf("  %s: exchange along z %.6g N, fluid rows %.6g N, constrained rows "

@@ -4,15 +4,18 @@
 // 0.7319 uniform), water enters at x = 0 with U = 0.01 m/s, slip side walls, natural
 // outlet. The particles are frozen by their inertia (density 1e7 kg/m^3, no gravity:
 // they move less than 1e-5 m). Model A: eps grad p = -n beta (u - v) in the bed, so the
-// pressure gradient must be -dp/dx = n beta(eps, U/eps) (U/eps) / eps, n = eps_s / V_p,
-// U the superficial velocity (the clear water's velocity ahead of the bed),
-// for the law (measured between the axial stations inside the bed, after the flow has
-// become steady). The issue asks 2 %, asserted here. Before the exchange entered the
-// SUPG/PSPG strong residual (doc/coupling.md) the gradient was 3.0-3.4 % low after 30
-// steps and the error grew with dt (PSPG's tau ~ dt let a flux bypass the drag); with it,
-// 1.9-2.1 % after 30 steps, 1.7-2.0 % after 60 and nearly independent of dt (rong
-// 1.8 % at dt = 5 ms; what remains is not explained yet). It caught
-// a 40 % error of the inlet set-up while it was written: it can fail.
+// pressure gradient between the axial stations inside the bed (30-50 mm, after the flow
+// has become steady) must be the law where the particles are,
+//   -dp/dx = n < beta(eps_p, s_p) s_p / eps_p >,  n = 8 / h^3,
+// averaged over the particles of that slab, eps_p the smoothed eps_h at each centre and
+// s_p its slip as the coupling evaluated them (the law itself is evaluated here). Issue 18
+// asks 1 %, asserted. The bed is only 8 cells long and the L = 4 mm smoothing's tails from
+// both ends reach the slab: the particles see eps_h = 0.7357, and the drag laws' steep
+// dependence on eps made the former comparison with the lattice's 0.7319 and U / eps a
+// 1.8-2.0 % "deficit" (printed, not asserted); against the law at the particles it is
+// +0.47-0.53 %. Before the exchange entered the SUPG/PSPG strong residual
+// (doc/coupling.md) the gradient was 3.0-3.4 % low and grew with dt. It caught a 40 %
+// error of the inlet set-up while it was written: it can fail.
 // Second part, Ergun at low Reynolds number: the same channel with a packed lattice
 // (d = 2.45 mm at 2.5 mm spacing: eps = 0.5069) and U = 1e-4 m/s (Re = rho U d / mu =
 // 0.245). The issue asks the gradient within 10 % of Ergun's
@@ -20,9 +23,9 @@
 // (the law itself is 4.4 % below Ergun there) and gidaspow (Ergun's own form below
 // eps = 0.8). Di Felice's law is 19.7 % below and Beetstra's 22.5 % above Ergun at this
 // eps and Re by their own formulas (MODELS.md), so they cannot meet it: for them the
-// first part's 2 % against the law is what the coupling owes, and their Ergun ratio is
-// printed. Against each law's own prediction this packed bed is 4.3-4.4 % low, more than
-// the first part's 1.8-2.0 %: printed, not asserted (doc/coupling.md).
+// first part's 1 % against the law is what the coupling owes, and their Ergun ratio is
+// printed. Against each law at the nominal eps this packed bed is 4.3-4.4 % low, against
+// rong at the particles' eps_h and slip 1.3 %: printed, not asserted (doc/coupling.md).
 #include "coupling_case.h"
 
 #include <eunoe/closures/drag/particle_reynolds.h>
@@ -125,8 +128,8 @@ Gradient pressure_gradient(const std::string &law, const Bed &bed, const std::st
     std::printf("%s%s: -dp/dx = %.5g Pa/m (%g stations), eps %.4f, mean particle speed "
                 "%.2e m/s; %g particles in the slab: eps_h %.4f, slip %.5g m/s (U / eps "
                 "%.5g)\n",
-                law.c_str(), tag.c_str(), -slope, m, eps, speed, sums[3],
-                g.eps_particles, g.slip_particles, bed.U / eps);
+                law.c_str(), tag.c_str(), -slope, m, eps, speed, sums[3], g.eps_particles,
+                g.slip_particles, bed.U / eps);
   return g;
 }
 
@@ -169,9 +172,9 @@ bool run_ergun_case(const std::string &law, const bool asserted)
     std::printf("%s at Re = %.3f: Ergun %.5g Pa/m, the law %.5g Pa/m (law / Ergun %.4f), "
                 "computed / Ergun %.4f\n",
                 law.c_str(), Re, e, expected, expected / e, gradient / e);
-  // Against the law itself the packed bed is 4.3-4.4 % low (measured; 1.8-2.0 % in the
-  // first part at eps = 0.73): the deficit of (c) grows with the solid fraction. It is
-  // printed, not asserted: the issue's 2 % is for the first part.
+  // Against the law at the nominal eps the packed bed is 4.3-4.4 % low, against the law
+  // at the particles' eps_h and slip 1.3 % (measured): printed, not asserted; the 1 % is
+  // for the first part.
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::printf("%s (low Re): |-dp/dx - law| / law = %.3e, against the law at the "
                 "particles %.3e (not asserted)\n",

@@ -62,10 +62,10 @@ struct MomentumBalance
 /// (the walls' mean over the fluid step's DEM steps).
 struct SupportBudget
 {
-  double weight = 0;        ///< sum_p (m_p - rho_f V_p) |g|
-  double fluid = 0;         ///< sum_p (F_fluid,p - F_buoyancy,p) . up
-  double distributor = 0;   ///< floating walls and the mesh's floor (outward normal along g)
-  double walls = 0;         ///< every other wall (the column's side, a lid)
+  double weight = 0;      ///< sum_p (m_p - rho_f V_p) |g|
+  double fluid = 0;       ///< sum_p (F_fluid,p - F_buoyancy,p) . up
+  double distributor = 0; ///< floating walls and the mesh's floor (outward normal along g)
+  double walls = 0;       ///< every other wall (the column's side, a lid)
   double momentum_rate = 0; ///< d/dt sum_p m_p v_p . up over the fluid step
   double dp_area = 0;       ///< the pressure drop times the column's section
   /// The exchange the fluid's constrained rows take (on_constrained_rows . up).
@@ -81,11 +81,11 @@ struct SupportBudget
 /// A particle as the last fluid step saw it (diagnostics and tests).
 struct ParticleSample
 {
-  dealii::Point<3> x;   ///< centre at the exchange (t_n)
-  double eps = 1;       ///< eps_h at the centre (min(eps, 1), as the drag law took it)
-  double slip = 0;      ///< |u_n+1(x_p) - v_p| of the drag
-  double beta = 0;      ///< the drag law's beta_p
-  double diameter = 0;  ///< d_p (m)
+  dealii::Point<3> x;  ///< centre at the exchange (t_n)
+  double eps = 1;      ///< eps_h at the centre (min(eps, 1), as the drag law took it)
+  double slip = 0;     ///< |u_n+1(x_p) - v_p| of the drag
+  double beta = 0;     ///< the drag law's beta_p
+  double diameter = 0; ///< d_p (m)
 };
 
 /// The bed's state of the time-series CSV (one fluid step; doc/coupling.md "Output").

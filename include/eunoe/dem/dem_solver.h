@@ -115,8 +115,8 @@ private:
   NeighborSearch search;
   ParticleOutput output;
   ParticleStorage p;
-  bool fluid_force_parts = false; ///< keep_fluid_force_parts() was called
-  bool wall_forces = false;       ///< keep_wall_forces() was called
+  bool fluid_force_parts = false;   ///< keep_fluid_force_parts() was called
+  bool wall_forces = false;         ///< keep_wall_forces() was called
   std::vector<Vec3> wall_force_sum; ///< [wall] since reset_wall_forces()
   unsigned long wall_force_count = 0;
   PairList pairs;

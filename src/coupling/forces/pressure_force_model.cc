@@ -22,9 +22,10 @@ public:
 class FilteredPressureForce final : public PressureForceModel
 {
 public:
-  FilteredPressureForce(VoidFractionProjection &p, const double rho) :
-    projection(p), rho_f(rho)
-  {}
+  FilteredPressureForce(VoidFractionProjection &p, const double rho)
+      : projection(p), rho_f(rho)
+  {
+  }
   const char *name() const override { return "filtered"; }
   void update(const ReplicatedVector &solution) override
   {

@@ -75,7 +75,8 @@ void CFDDEMParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("pressure force", "true", Patterns::Bool(),
                     "the pressure force on each particle (pressure force model)");
   prm.declare_entry(
-      "pressure force model", "filtered", Patterns::Selection(pressure_force_model_selection()),
+      "pressure force model", "filtered",
+      Patterns::Selection(pressure_force_model_selection()),
       "filtered: -V_p times the mean over the particle's PCM cell of grad p through the "
       "void fraction's filter (its smoothed L2 projection), so that the particles "
       "together receive -int (1 - eps) grad p, what model A's fluid leaves to them; "

@@ -189,9 +189,10 @@ void VoidFractionProjection::filter_pressure_gradient(const ReplicatedVector &so
                 MPI_DOUBLE, MPI_SUM, comm_);
 }
 
-SolidVolumeForces VoidFractionProjection::solid_volume_forces(
-    const ReplicatedVector &eps, const ReplicatedVector &solution, const double rho_f,
-    const double mu) const
+SolidVolumeForces
+VoidFractionProjection::solid_volume_forces(const ReplicatedVector &eps,
+                                            const ReplicatedVector &solution,
+                                            const double rho_f, const double mu) const
 {
   const FluidCellTable &t = *table_;
   double sums[6] = {0, 0, 0, 0, 0, 0};

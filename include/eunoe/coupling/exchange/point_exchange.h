@@ -76,7 +76,7 @@ private:
   // Owned cells with particles: table index, B (64), G (8 x 3, vertex-major).
   std::vector<int> cells_;
   std::vector<double> B_, G_;
-  std::vector<int> slot_; ///< [table cell] -> position in cells_, -1 none
+  std::vector<int> slot_;                ///< [table cell] -> position in cells_, -1 none
   std::vector<unsigned char> component_; ///< [global system dof] 0..2 u, 3 p
   void accumulate(const double *record);
 };

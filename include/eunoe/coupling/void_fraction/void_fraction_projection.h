@@ -92,6 +92,5 @@ private:
   std::vector<double> pcm_;
   double pcm_solid_ = 0;
   std::array<VectorType, 3> gradient_rhs_, gradient_, gradient_ghosted_;
-
 };
 } // namespace eunoe::coupling
