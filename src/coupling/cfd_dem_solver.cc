@@ -126,6 +126,10 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
   // Accepted for Lethe's files, and named in the start-up list of keys with no effect:
   // V_p div tau with tau = mu grad u is zero inside the Q1 cells (lap u = 0 on affine
   // cells; Lethe's velocity Laplacian is zero there too).
+  if (model_b && prm.cfd_dem.pressure_force_model != "centre_point")
+    dem_prm.keys_without_effect.push_back(
+        "cfd-dem/pressure force model (model B exchanges the pressure force at the "
+        "particle's centre: centre_point)");
   if (prm.cfd_dem.shear_force)
     dem_prm.keys_without_effect.push_back(
         "cfd-dem/shear force (V_p div tau: zero with Q1 velocity, whose Laplacian "
@@ -144,8 +148,12 @@ void CFDDEMSolver::setup()
   eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
   exchange.reinit(table, rho_f, comm);
   solid.assign(table.n_cells(), 0.0);
-  pressure_model =
-      create_pressure_force_model(prm.cfd_dem.pressure_force_model, void_fraction, rho_f);
+  // Model B exchanges the pressure force with the fluid at the particle's centre, so the
+  // third law holds in either form; the filtered form there only moves force away from
+  // the bed's ends (test (d): 1.2-1.6 % of the weight onto the distributor, measured), so
+  // model B keeps the centre-point form (doc/coupling.md, "The pressure force").
+  pressure_model = create_pressure_force_model(
+      model_b ? "centre_point" : prm.cfd_dem.pressure_force_model, void_fraction, rho_f);
   pressure_after_solve = !model_b && prm.cfd_dem.pressure_force &&
                          prm.cfd_dem.pressure_force_model == "filtered";
   {

@@ -15,9 +15,9 @@
 // Model A's pressure force identity (filtered) holds at every step to 1e-10 relative.
 // Measured on this branch alone, where the DEM's hull is still the true cylinder and the
 // fluid's the inscribed octagon (issue 18 section 1, another branch): the budget closes
-// (-0.14 % A, +0.48 % B) and the identity holds (1.1e-13), but dp is 18 % (A) / 32 % (B)
-// low, drifting (9 % / 15 % between the halves), and model B's outer ring is carried by
-// the fluid for 0.35 of its weight: those assertions fail until the hull is the mesh's
+// (-0.14 % A, +0.26 % B) and the identity holds (1.1e-13), but dp is 18 % (A) / 27 % (B)
+// low, drifting (9 % / 16 % between the halves), and model B's outer ring is carried by
+// the fluid for 0.39 of its weight: those assertions fail until the hull is the mesh's
 // faces. With the centre-point pressure force (argument 3 = centre_point; the code of
 // 4fab0a6) model A's budget misses by 2.2 %: the particles' excess pressure force.
 // About 4 core-minutes (the packing 0.6 s of DEM, then 2 x 2 s coupled).
@@ -158,10 +158,12 @@ bool run_model(const std::string &out, const std::string &model, const double ti
       "pressure mismatch %.3g, viscous on solid %.3g\n"
       "  dp over %.2f-%.2f s %.2f Pa; outer ring: fluid carries %.3f of its "
       "weight\n",
-      model.c_str(), pressure_model.c_str(), 0.75 * time_end, time_end, W, m.mean(m.fluid),
-      m.mean(m.distributor), m.mean(m.walls), m.mean(m.momentum), m.mean(m.dp_area),
-      m.mean(m.dp), W / m.area, m.mean(m.constrained), m.mean(m.mismatch),
-      m.mean(m.viscous), 0.5 * time_end, 0.75 * time_end, early.mean(early.dp),
+      model.c_str(),
+      (model == "modelB" ? "centre_point (model B)" : pressure_model.c_str()),
+      0.75 * time_end, time_end, W, m.mean(m.fluid), m.mean(m.distributor), m.mean(m.walls),
+      m.mean(m.momentum), m.mean(m.dp_area), m.mean(m.dp), W / m.area,
+      m.mean(m.constrained), m.mean(m.mismatch), m.mean(m.viscous), 0.5 * time_end,
+      0.75 * time_end, early.mean(early.dp),
       m.ring_fluid / std::max(m.ring_weight, 1e-300));
   if (model == "modelA" && pressure_model == "filtered")
     ok &= check(model + ": max over steps |sum_p f_p + int (1-eps) grad p| / |.|",

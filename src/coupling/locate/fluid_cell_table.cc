@@ -140,23 +140,13 @@ void FluidCellTable::build(const dealii::DoFHandler<3> &system,
     }
   // Volumes by 2x2x2 Gauss of det J (exact for the trilinear map; the same numbers as
   // the fluid's QGauss(2) with MappingQ(1), up to round-off).
-  const double g = 0.5 / std::sqrt(3.0);
   h_min_ = std::numeric_limits<double>::max();
   for (unsigned int c = 0; c < n; ++c)
   {
-    double vol = 0;
+    double vol = 0, N[8];
+    Tensor<1, 3> dN[8];
     for (unsigned int q = 0; q < 8; ++q)
-    {
-      const Point<3> u(q & 1 ? 0.5 + g : 0.5 - g, q & 2 ? 0.5 + g : 0.5 - g,
-                       q & 4 ? 0.5 + g : 0.5 - g);
-      double N[8];
-      Tensor<1, 3> G[8];
-      unit_shape(u, N, G);
-      Tensor<2, 3> J;
-      for (unsigned int v = 0; v < 8; ++v)
-        J += dealii::outer_product(vertices_[8 * c + v], G[v]);
-      vol += 0.125 * dealii::determinant(J);
-    }
+      vol += gauss_point(c, q, N, dN);
     volume_[c] = vol;
     h_min_ = std::min(h_min_, std::cbrt(vol));
   }
@@ -275,17 +265,24 @@ bool FluidCellTable::unit_point(const int c, const Point<3> &x, Point<3> &unit) 
   return false;
 }
 
-void FluidCellTable::shape(const int c, const Point<3> &unit, double N[8],
-                           Tensor<1, 3> dN[8]) const
+double FluidCellTable::real_gradients(const int c, const Tensor<1, 3> G[8],
+                                      Tensor<1, 3> dN[8]) const
 {
-  Tensor<1, 3> G[8];
-  unit_shape(unit, N, G);
   Tensor<2, 3> J;
   for (unsigned int v = 0; v < 8; ++v)
     J += dealii::outer_product(vertices_[8 * c + v], G[v]);
   const Tensor<2, 3> JinvT = dealii::transpose(dealii::invert(J));
   for (unsigned int v = 0; v < 8; ++v)
     dN[v] = JinvT * G[v];
+  return dealii::determinant(J);
+}
+
+void FluidCellTable::shape(const int c, const Point<3> &unit, double N[8],
+                           Tensor<1, 3> dN[8]) const
+{
+  Tensor<1, 3> G[8];
+  unit_shape(unit, N, G);
+  real_gradients(c, G, dN);
 }
 
 double FluidCellTable::gauss_point(const int c, const unsigned int q, double N[8],
@@ -296,13 +293,7 @@ double FluidCellTable::gauss_point(const int c, const unsigned int q, double N[8
                    q & 4 ? 0.5 + g : 0.5 - g);
   Tensor<1, 3> G[8];
   unit_shape(u, N, G);
-  Tensor<2, 3> J;
-  for (unsigned int v = 0; v < 8; ++v)
-    J += dealii::outer_product(vertices_[8 * c + v], G[v]);
-  const Tensor<2, 3> JinvT = dealii::transpose(dealii::invert(J));
-  for (unsigned int v = 0; v < 8; ++v)
-    dN[v] = JinvT * G[v];
-  return 0.125 * dealii::determinant(J);
+  return 0.125 * real_gradients(c, G, dN);
 }
 
 CellLocation FluidCellTable::locate(const Point<3> &x, const int hint) const

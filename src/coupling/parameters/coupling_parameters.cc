@@ -77,10 +77,11 @@ void CFDDEMParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry(
       "pressure force model", "filtered",
       Patterns::Selection(pressure_force_model_selection()),
-      "filtered: -V_p times the mean over the particle's PCM cell of grad p through the "
-      "void fraction's filter (its smoothed L2 projection), so that the particles "
-      "together receive -int (1 - eps) grad p, what model A's fluid leaves to them; "
-      "centre_point: -V_p grad p at the particle's centre (the thesis's and Lethe's)");
+      "model A: filtered: -V_p times the mean over the particle's PCM cell of grad p "
+      "through the void fraction's filter (its smoothed L2 projection), so that the "
+      "particles together receive -int (1 - eps) grad p, what model A's fluid leaves to "
+      "them; centre_point: -V_p grad p at the particle's centre (the thesis's and "
+      "Lethe's). Model B exchanges the pressure force at the centre: centre_point");
   // Patterns::Integer(0) so that 0 reaches parse_parameters and gets its own message.
   prm.declare_entry("coupling frequency", "100", Patterns::Integer(0),
                     "DEM steps per fluid step: dt_DEM = dt_fluid / coupling frequency");

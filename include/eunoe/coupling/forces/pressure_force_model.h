@@ -9,8 +9,9 @@
 //                 default: model A's momentum is returned exactly);
 //   centre_point  -V_p grad p(x_p), the thesis's (Eq. 2.65, MODELS.md) and Lethe's.
 // In model A the filtered force is evaluated after the fluid solve, with the p_n+1 of
-// the step's -eps_n+1 grad p_n+1; the centre-point force, and both in model B (where the
-// force goes to the fluid as an explicit point term), before it, with p_n.
+// the step's -eps_n+1 grad p_n+1; the centre-point force before it, with p_n. Model B
+// exchanges the pressure force with the fluid at the particle's centre (an explicit point
+// term: the third law holds in either form) and always uses centre_point (CFDDEMSolver).
 
 #include <eunoe/coupling/exchange/replicated_vector.h>
 #include <eunoe/coupling/void_fraction/void_fraction_projection.h>

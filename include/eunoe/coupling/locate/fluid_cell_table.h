@@ -95,6 +95,9 @@ private:
   std::vector<int> bin_cells_;
 
   void build_bins();
+  /// Real gradients @p dN of the unit gradients @p G of cell @p c; returns det J.
+  double real_gradients(int c, const dealii::Tensor<1, 3> G[8],
+                        dealii::Tensor<1, 3> dN[8]) const;
   CellLocation search(const dealii::Point<3> &x) const;
 };
 } // namespace eunoe::coupling
