@@ -123,9 +123,10 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
     gravity[d] = dem_prm.physical_properties.gravity[d];
   model_b = fluid_prm.vans.model == fluid::VANSModel::model_b;
   drag = closures::create_drag_model(prm.cfd_dem.drag_model, f);
-  // Accepted for Lethe's files, and named in the start-up list of keys with no effect:
-  // V_p div tau with tau = mu grad u is zero inside the Q1 cells (lap u = 0 on affine
-  // cells; Lethe's velocity Laplacian is zero there too).
+  // Named in the start-up list of keys with no effect (the DEM's summary): model B's
+  // pressure force is always the centre-point form (setup()); `shear force = true` is
+  // accepted for Lethe's files, but V_p div tau with tau = mu grad u is zero inside the
+  // Q1 cells (lap u = 0 on affine cells; Lethe's velocity Laplacian is zero there too).
   if (model_b && prm.cfd_dem.pressure_force_model != "centre_point")
     dem_prm.keys_without_effect.push_back(
         "cfd-dem/pressure force model (model B exchanges the pressure force at the "
