@@ -28,3 +28,9 @@ eunoe_add_test(NAME coupling_fluidized_bed SOURCES fluidized_bed.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 400)
 eunoe_add_test(NAME coupling_force_output SOURCES force_output.cc LIBRARIES ${_coupling_libs}
                RANKS 2 TIMEOUT 200)
+# One column for the DEM and the fluid: the volume check and the checkpoint of another
+# hull refused, a checkpoint packed in the mesh's faces accepted (issue 18, section 1).
+eunoe_add_test(NAME coupling_domain_check SOURCES domain_check.cc LIBRARIES core TIMEOUT 120)
+if(TARGET eunoe-fluid-particles)
+  add_dependencies(test_coupling_domain_check eunoe-fluid-particles eunoe-particles)
+endif()
