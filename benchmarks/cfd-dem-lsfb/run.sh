@@ -3,7 +3,9 @@
 # Appendix B.2's mesh and settings (viscosity 8.38e-7 m2/s, inlet 0.157033 m/s, rong,
 # all forces, Saffman lift, coupling frequency 100) on the shared settled bed
 # (../shared/bench/dem/settled-bed.csv, 67,338 particles at rest on the floating wall at
-# x = -0.45 m), 0.2 s simulated (200 fluid steps, 20,000 DEM steps) on 1 and 2 ranks, and
+# x = -0.45 m, settled in the exact cylinder; fit_bed.py drops the 6,146 that overlap the
+# 16-gon's flat faces, the DEM's walls, and prints how many: 61,192 run), 0.2 s simulated
+# (200 fluid steps, 20,000 DEM steps) on 1 and 2 ranks, and
 # in the same invocation the DEM alone on the same bed for the same 20,000 steps.
 # Prints per run the breakdown per fluid step (DEM contacts, rest of the DEM, locate and
 # exchange, void fraction, fluid assembly / preconditioner / GMRES, force evaluation,
@@ -28,6 +30,9 @@ if [[ -n "${BENCH_WORK:-}" ]]; then work="$BENCH_WORK"; mkdir -p "$work"; else
   work="$(mktemp -d /tmp/eunoe-cfd-dem-bench.XXXXXX)"; trap 'rm -rf "$work"' EXIT; fi
 if [[ $EUID -eq 0 ]]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 time_end=$(python3 -c "print(f'{$steps * 1e-3:.6f}')")
+# The bed in the column of the mesh's faces (the DEM's walls, the fluid's cells).
+python3 "$here/fit_bed.py" "$csv" "$work/settled-bed-faces.csv" >&2
+csv="$work/settled-bed-faces.csv"
 
 # One run: prm template, program, ranks, folder. Each rank's peak resident set goes to
 # mem.<rank> (GNU time inside mpirun, so that each rank is measured on its own).
@@ -64,7 +69,8 @@ if ! grep -q "^## CFD-DEM alumina bed" "$results"; then
 ## CFD-DEM alumina bed from rest (benchmarks/cfd-dem-lsfb/run.sh)
 Appendix B.2's mesh and settings (viscosity 8.38e-7, inlet 0.157033 m/s, rong + all
 forces + Saffman lift, coupling frequency 100, BDF1, Newton to 1e-10) on the shared
-settled bed (67,338 particles), 200 fluid steps (0.2 s) from rest. Cost in core-seconds
+settled bed (67,338 particles; 61,192 from issue 18 on, without those across the 16-gon's
+faces), 200 fluid steps (0.2 s) from rest. Cost in core-seconds
 per simulated second of the whole time loop (ranks x wall / simulated time); Lethe's
 published cost of this bed: 70,560 (24.5 h on 16 cores for 20 s). "DEM alone": the same
 bed, the same 20,000 DEM steps, same invocation. Per fluid step (rank 0, s): DEM, of it

@@ -79,14 +79,16 @@ void create_triangulation(dealii::Triangulation<dim> &tria, const MeshParameters
 }
 
 std::vector<BoundarySurface> extract_boundary_surfaces(const dealii::Triangulation<3> &tria,
-                                                       const MeshParameters &mesh)
+                                                       const MeshParameters &mesh,
+                                                       const bool exact_cylinder)
 {
   using dealii::Point;
   using dealii::Tensor;
   // Flatten this rank's boundary faces: [bid, on_cylinder, 4 vertices (x,y,z), outward
   // normal (x,y,z)] so that they can be gathered from all ranks.
   std::vector<double> local;
-  const bool cylinder = mesh.type == "dealii" && is_cylinder_type(mesh.grid_type);
+  const bool cylinder =
+      exact_cylinder && mesh.type == "dealii" && is_cylinder_type(mesh.grid_type);
   for (const auto &cell : tria.active_cell_iterators())
   {
     if (!cell->is_locally_owned())

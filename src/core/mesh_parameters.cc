@@ -24,9 +24,9 @@ void MeshParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("initial refinement", "0", Patterns::Integer(0, 12),
                     "number of global refinements of the coarse mesh");
   prm.declare_entry("expand particle-wall contact search", "false", Patterns::Bool(),
-                    "Lethe's switch for curved walls. Eunoe's walls are analytic surfaces "
-                    "(planes, cylinders), so curved walls are always exact; kept for "
-                    "compatibility");
+                    "Lethe's switch for convex walls made of flat faces (a cylinder's "
+                    "faces): a particle near the edge between two faces also finds the "
+                    "neighbouring one. Always on in Eunoe's DEM; kept for compatibility");
   prm.declare_entry("simplex", "false", Patterns::Bool(),
                     "simplex meshes are not supported; must be false");
   prm.leave_subsection();

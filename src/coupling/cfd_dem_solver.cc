@@ -4,6 +4,7 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/coupling/cfd_dem_solver.h>
 #include <eunoe/coupling/forces/fluid_at_particle.h>
+#include <eunoe/coupling/locate/domain_check.h>
 #include <eunoe/dem/io/checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -112,6 +113,8 @@ void CFDDEMSolver::parse_parameters(dealii::ParameterHandler &h, const std::stri
   dem_prm.restart.restart = prm.void_fraction.read_dem;
   dem_prm.restart.filename = prm.void_fraction.dem_file_name;
   dem_prm.restart.checkpoint = false;
+  dem_prm.checkpoint_key =
+      fluid_prm.restart.restart ? "restart/filename" : "void fraction/dem file name";
   // The coupled checkpoint is written by the coupling (write_checkpoint), never by the
   // fluid or the DEM on their own schedules; a restart starts both from its parts.
   if (fluid_prm.restart.restart)
@@ -162,6 +165,9 @@ void CFDDEMSolver::setup()
 
   dem = std::make_unique<dem::DEMSolver>(comm);
   dem->set_parameters(dem_prm);
+  // One column: the DEM's walls must enclose the fluid cells' volume (issue 18).
+  dem->set_domain_check([this](const dem::WallSet &w)
+                        { check_same_domain(file, w, table); });
   // Drag, lift, pressure, shear and buoyancy per particle, for the particle output.
   dem->keep_fluid_force_parts();
   fluid->set_particle_force_density([this] { return particle_force_density(); });

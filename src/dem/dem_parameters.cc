@@ -16,6 +16,15 @@ void DEMParameters::declare_parameters(dealii::ParameterHandler &prm)
   LagrangianPhysicalProperties::declare_parameters(prm);
   InsertionParameters::declare_parameters(prm);
   FloatingWallParameters::declare_parameters(prm);
+  prm.enter_subsection("mesh");
+  prm.declare_entry(
+      "particle walls", "mesh_faces",
+      dealii::Patterns::Selection("mesh_faces|exact_cylinder"),
+      "the DEM's walls: mesh_faces, the mesh's flat boundary faces (the column the fluid's "
+      "Q1 cells fill; a coupled run needs it); exact_cylinder, the true cylinder of "
+      "subdivided_cylinder / cylinder, which their polygon is inscribed in (a DEM-alone "
+      "run compared with a code that uses an analytic cylinder)");
+  prm.leave_subsection();
 }
 
 void DEMParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &file)
@@ -32,12 +41,22 @@ void DEMParameters::parse_parameters(dealii::ParameterHandler &prm, const std::s
   insertion.parse_parameters(prm, file);
   count_fixed_particle_set(insertion, physical_properties, file);
   floating_walls.parse_parameters(prm, file);
+  prm.enter_subsection("mesh");
+  exact_cylinder_walls = prm.get("particle walls") == "exact_cylinder";
+  prm.leave_subsection();
+  if (exact_cylinder_walls &&
+      !(mesh.type == "dealii" &&
+        (mesh.grid_type == "subdivided_cylinder" || mesh.grid_type == "cylinder")))
+    core::throw_input_error(file, "mesh/particle walls",
+                            "exact_cylinder needs a cylinder mesh (grid type "
+                            "subdivided_cylinder or cylinder)",
+                            "mesh_faces");
 
   // Keys Lethe's files set that mean nothing here: accepted, and named in the summary.
   keys_without_effect.clear();
   if (mesh.expand_particle_wall_contact_search)
-    keys_without_effect.push_back("mesh/expand particle-wall contact search (the walls "
-                                  "are analytic surfaces, searched in full)");
+    keys_without_effect.push_back("mesh/expand particle-wall contact search (always on: "
+                                  "a particle finds every face within its reach)");
   prm.enter_subsection("simulation control");
   if (prm.get_integer("subdivision") != 1)
     keys_without_effect.push_back("simulation control/subdivision (the output is one "

@@ -2,6 +2,7 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/core/mesh.h>
 #include <eunoe/dem/dem_solver.h>
+#include <eunoe/dem/walls/particles_across_walls.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_tools.h>
@@ -69,8 +70,10 @@ void DEMSolver::setup()
 
   tria = std::make_unique<dealii::parallel::distributed::Triangulation<3>>(comm);
   core::create_triangulation(*tria, prm.mesh, file);
-  surfaces = core::extract_boundary_surfaces(*tria, prm.mesh);
+  surfaces = core::extract_boundary_surfaces(*tria, prm.mesh, prm.exact_cylinder_walls);
   walls = WallSet(surfaces, prm.floating_walls.walls);
+  if (domain_check)
+    domain_check(walls);
 
   properties = ContactPropertyTable(prm.physical_properties);
   contact_model = create_contact_force_model(prm.model.particle_particle_method,
@@ -515,6 +518,18 @@ void DEMSolver::restart_from(const std::string &file)
   inserted = h.inserted;
   inserted.resize(prm.physical_properties.types.size(), 0);
   lost = h.lost;
+  // A bed packed in other walls (the exact cylinder, another mesh) is refused here,
+  // before the rebuild would drop the particles outside.
+  const auto across = find_particles_across_walls(p, walls, comm);
+  if (across.count > 0)
+    core::throw_input_error(
+        prm.parameter_file, prm.checkpoint_key,
+        "the checkpoint '" + file + "' has " + std::to_string(across.count) +
+            " particle(s) outside the mesh's walls or overlapping them by more than " +
+            std::to_string(static_cast<int>(100 * max_contact_overlap_fraction)) +
+            " % of their diameter (a bed packed in other walls?): " + across.named,
+        "a checkpoint packed in these walls (mesh/particle walls " +
+            std::string(prm.exact_cylinder_walls ? "exact_cylinder" : "mesh_faces") + ")");
   output.set_entries(h.output_entries);
   walls.update_activity(time());
   pairs.clear();
@@ -530,6 +545,39 @@ void DEMSolver::restart_from(const std::string &file)
               << (last > 0 ? " and a shortened one" : "") << " to time end\n"
               << std::setprecision(6);
   }
+}
+
+std::pair<Vec3, Vec3> DEMSolver::wall_contact_forces() const
+{
+  // The mesh walls' contacts and the floating walls' contacts in two lists, each applied
+  // to a copy of the particles with zero forces; dt = 0 keeps the tangential springs.
+  Vec3 sums[2];
+  for (const int floating : {0, 1})
+  {
+    WallContactList part;
+    for (std::size_t k = 0; k < wall_contacts.size(); ++k)
+      if ((walls.geometry()[wall_contacts.wall[k]].kind == WallGeometry::floating_plane) ==
+          (floating == 1))
+      {
+        part.particle.push_back(wall_contacts.particle[k]);
+        part.wall.push_back(wall_contacts.wall[k]);
+        part.hist.push_back(wall_contacts.hist[k]);
+      }
+    ParticleStorage q = p;
+    for (std::size_t k = 0; k < q.size(); ++k)
+    {
+      q.force[k] = Vec3();
+      q.torque[k] = Vec3();
+    }
+    contact_model->add_wall_forces(q, part, walls, properties, 0.0);
+    Vec3 s;
+    for (unsigned int k = 0; k < q.n_owned; ++k)
+      s += q.force[k];
+    sums[floating] = {dealii::Utilities::MPI::sum(s.x, comm),
+                      dealii::Utilities::MPI::sum(s.y, comm),
+                      dealii::Utilities::MPI::sum(s.z, comm)};
+  }
+  return {sums[0], sums[1]};
 }
 
 unsigned long DEMSolver::n_global_particles() const

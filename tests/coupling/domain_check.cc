@@ -58,9 +58,12 @@ Particle at(const double x, const double rho, const double phi)
 }
 
 /// The sections the DEM and the coupling share: the mesh (with @p walls as its particle
-/// walls, none: the default), the particles (a list), time step and output path.
+/// walls, none: the default), the particles (inserted from a list, or with @p
+/// from_checkpoint read from the checkpoint: no insertion, as
+/// examples/lsfb-alumina/lift.prm), time step and output path.
 std::string dem_sections(const std::string &output, const std::vector<Particle> &ps,
-                         const std::string &walls, const double dt)
+                         const std::string &walls, const double dt,
+                         const bool from_checkpoint = false)
 {
   std::string xs, ys, zs;
   for (const auto &p : ps)
@@ -84,9 +87,12 @@ std::string dem_sections(const std::string &output, const std::vector<Particle> 
          "  set gz = 0\n  set number of particle types = 1\n"
          "  subsection particle type 0\n    set diameter = " +
          number(d) + "\n    set number = " + std::to_string(ps.size()) +
-         "\n    set density particles = 3586\n  end\nend\n"
-         "subsection insertion info\n  set insertion method = list\n  set list x = " +
-         xs + "\n  set list y = " + ys + "\n  set list z = " + zs + "\nend\n";
+         "\n    set density particles = 3586\n  end\nend\n" +
+         (from_checkpoint
+              ? std::string()
+              : "subsection insertion info\n  set insertion method = list\n"
+                "  set list x = " +
+                    xs + "\n  set list y = " + ys + "\n  set list z = " + zs + "\nend\n");
 }
 
 std::string restart_section(const bool restart)
@@ -101,7 +107,7 @@ std::string restart_section(const bool restart)
 std::string coupled_text(const std::string &output, const std::vector<Particle> &ps,
                          const std::string &walls, const bool read_dem)
 {
-  return dem_sections(output, ps, walls, 1e-3) +
+  return dem_sections(output, ps, walls, 1e-3, read_dem) +
          "subsection physical properties\n  subsection fluid 0\n"
          "    set kinematic viscosity = 1e-6\n    set density = 1000\n  end\nend\n"
          "subsection void fraction\n  set mode = pcm\n  set l2 smoothing length = 0.005\n" +
@@ -186,10 +192,10 @@ int main(int argc, char **argv)
   }
   const double pi8 = M_PI / 8, h = R * std::cos(pi8); // the faces' distance from the axis
   const std::vector<Particle> bed = {
-      at(0, 0, 0),                      // 0: on the axis
-      at(-0.01, R - r - 1e-5, pi8),     // 1: against the cylinder at a face's middle
-      at(0, R - r - 1e-5, 2 * pi8),     // 2: against the cylinder at a vertex
-      at(0.01, h + 1e-4, 5 * pi8)};     // 3: centre 0.1 mm outside the octagon
+      at(0, 0, 0),                  // 0: on the axis
+      at(-0.01, R - r - 1e-5, pi8), // 1: against the cylinder at a face's middle
+      at(0, R - r - 1e-5, 2 * pi8), // 2: against the cylinder at a vertex
+      at(0.01, h + 1e-4, 5 * pi8)}; // 3: centre 0.1 mm outside the octagon
   expect("particle 1 overlaps its face by more than 10 % of d (the limit)",
          R - 1e-5 - h > 0.1 * d);
   expect("particle 2 overlaps the two faces by less than 10 % of d (a contact)",
@@ -217,9 +223,9 @@ int main(int argc, char **argv)
   // (2) A checkpoint packed in the exact cylinder.
   const std::string out = "./output-domain-checkpoint/";
   fs::remove_all(out);
-  const Run pack = run(dem, "pack_cylinder.prm",
-                       dem_sections(out, bed, "exact_cylinder", 1e-5) +
-                           restart_section(false));
+  const Run pack =
+      run(dem, "pack_cylinder.prm",
+          dem_sections(out, bed, "exact_cylinder", 1e-5) + restart_section(false));
   expect("(2) eunoe-particles packs the four particles in the exact cylinder",
          pack.status == 0 && fs::exists(out + "dem.checkpoint"));
   const auto before = listing(out);
@@ -239,7 +245,7 @@ int main(int argc, char **argv)
   }
   {
     const Run c = run(dem, "restart_from_cylinder.prm",
-                      dem_sections(out, bed, "", 1e-5) + restart_section(true));
+                      dem_sections(out, bed, "", 1e-5, true) + restart_section(true));
     expect("(2) eunoe-particles refuses to restart it: exit 2, restart/filename, "
            "2 particle(s), ids 1 and 3 and not 0 or 2",
            names_the_two(c, "restart/filename"));
@@ -251,9 +257,10 @@ int main(int argc, char **argv)
     const std::string out3 = "./output-domain-faces/";
     fs::remove_all(out3);
     const std::vector<Particle> inside = {bed[0], bed[2]};
-    const Run p3 =
-        run(dem, "pack_faces.prm", dem_sections(out3, inside, "", 1e-5) + restart_section(false));
-    const Run c = run(coupled, "coupled_from_faces.prm", coupled_text(out3, inside, "", true));
+    const Run p3 = run(dem, "pack_faces.prm",
+                       dem_sections(out3, inside, "", 1e-5) + restart_section(false));
+    const Run c =
+        run(coupled, "coupled_from_faces.prm", coupled_text(out3, inside, "", true));
     expect("(3) packed in the faces, the coupled run starts and ends (exit 0)",
            p3.status == 0 && c.status == 0);
   }

@@ -1,7 +1,9 @@
 #pragma once
-// Building the triangulation from subsection mesh, and the analytic description of its
-// boundary that the DEM uses as walls (planes and cylinders: a piecewise-flat mesh face
-// of a 16-sided cylinder would sit up to 1 mm inside the true wall, a third of a particle).
+// Building the triangulation from subsection mesh, and the description of its boundary
+// that the DEM uses as walls: its flat faces grouped into planes, which bound the same
+// column as the fluid's Q1 cells (the default), or, for subdivided_cylinder / cylinder,
+// the exact cylinder that the mesh's polygon is inscribed in (R (1 - cos(pi / n)) further
+// out at a face's middle: 1.5 mm for the octagon of R = 2 cm; doc/dem.md "Walls").
 
 #include <eunoe/core/mesh_parameters.h>
 
@@ -35,9 +37,11 @@ template <int dim>
 void create_triangulation(dealii::Triangulation<dim> &tria, const MeshParameters &mesh,
                           const std::string &file);
 
-/// The boundary of a 3D triangulation as analytic surfaces. Faces on a cylinder created
-/// by subdivided_cylinder / cylinder become one cylinder; flat faces are grouped into
-/// planes. Works on a distributed triangulation (gathers all ranks' faces).
+/// The boundary of a 3D triangulation as surfaces: its faces grouped into planes (faces
+/// of the same outward normal and plane). With @p exact_cylinder, the hull faces of
+/// subdivided_cylinder / cylinder become one cylinder of the mesh's radius instead.
+/// Works on a distributed triangulation (gathers all ranks' faces).
 std::vector<BoundarySurface> extract_boundary_surfaces(const dealii::Triangulation<3> &tria,
-                                                       const MeshParameters &mesh);
+                                                       const MeshParameters &mesh,
+                                                       bool exact_cylinder = false);
 } // namespace eunoe::core

@@ -24,6 +24,12 @@ struct DEMParameters
   LagrangianPhysicalProperties physical_properties;
   InsertionParameters insertion;
   FloatingWallParameters floating_walls;
+  /// mesh/particle walls = exact_cylinder: the hull of subdivided_cylinder / cylinder is
+  /// the exact cylinder, not the mesh's flat faces (the default, the fluid's column).
+  bool exact_cylinder_walls = false;
+  /// The key under which a checkpoint whose particles lie across the walls is refused
+  /// (the coupling reads the DEM's checkpoint through void fraction/dem file name).
+  std::string checkpoint_key = "restart/filename";
   /// Keys set in the file that Eunoe accepts for Lethe's sake but that change nothing.
   std::vector<std::string> keys_without_effect;
 

@@ -49,6 +49,14 @@ public:
     external_forces = std::move(f);
   }
 
+  /// Called by setup() with the walls, before anything is read or written: the coupling
+  /// refuses there a DEM domain that is not the fluid mesh's (coupling/locate/
+  /// domain_check.h).
+  void set_domain_check(std::function<void(const WallSet &)> f)
+  {
+    domain_check = std::move(f);
+  }
+
   /// The particles keep the fluid force's parts (ParticleStorage::fluid_drag, ...) and
   /// the output writes them with the total fluid force (the coupling; before setup()).
   void keep_fluid_force_parts()
@@ -78,6 +86,12 @@ public:
   unsigned long wall_contact_count() const;
   double rayleigh_time_step() const;
   unsigned long rebuilds() const { return n_rebuilds; }
+  const WallSet &wall_set() const { return walls; }
+  /// The contact forces (N) that the mesh's walls and the floating walls exert on the
+  /// particles, summed over all particles and ranks, evaluated on copies of the particles
+  /// and of the wall contact list (normal force and tangential spring as at the last
+  /// step; the state is not touched). What the walls carry of the bed's weight.
+  std::pair<Vec3, Vec3> wall_contact_forces() const;
   /// The wall times of the step's sections (contact search, contact forces,
   /// integration, ...) on rank 0, when subsection timer asks for them: for a driver
   /// that calls advance() instead of run().
@@ -125,6 +139,7 @@ private:
   double contacts = 0;
   unsigned long n_wall_contacts = 0;
   std::function<void(ParticleStorage &, double)> external_forces;
+  std::function<void(const WallSet &)> domain_check;
   /// subsection timer: wall time per part of the step (type iteration: at every log
   /// line; end: once at the end; none: not measured).
   dealii::ConditionalOStream timer_stream{std::cout, false};

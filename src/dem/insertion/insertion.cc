@@ -1,5 +1,6 @@
 #include <eunoe/core/input_error.h>
 #include <eunoe/dem/insertion/insertion.h>
+#include <eunoe/dem/walls/particles_across_walls.h>
 
 #include <algorithm>
 #include <array>
@@ -236,28 +237,35 @@ struct InitialContacts
   double max_fraction = 0; ///< the largest overlap / smaller diameter among them
 };
 
-/// An overlap deeper than this fraction of the smaller diameter is refused: a packed
-/// bed's contacts under its weight overlap by a few per cent (the shared settled bed of
-/// benchmarks/dem-settled-bed: up to 3.2 %), while two particles placed one inside the
-/// other would be blown apart by the first contact force.
-constexpr double max_initial_overlap_fraction = 0.1;
-
 /// A listed or file-inserted particle outside the mesh would be removed at the first
-/// rebuild, and two that overlap deeply would be blown apart at the first step: input
-/// errors naming the particle. Shallower overlaps are contacts, counted for the log.
+/// rebuild, and one that overlaps a wall or another particle deeply would be blown away
+/// at the first step (max_contact_overlap_fraction): input errors naming the particle.
+/// Shallower overlaps are contacts, counted for the log.
 InitialContacts check_initial_positions(const std::vector<NewParticle> &ps,
                                         const WallSet &walls, const std::string &key,
                                         const std::string &prm_file)
 {
+  const double max_initial_overlap_fraction = max_contact_overlap_fraction;
+  const std::string limit =
+      std::to_string(static_cast<int>(100 * max_initial_overlap_fraction)) + " %";
   for (std::size_t k = 0; k < ps.size(); ++k)
+  {
+    double overlap = 0;
     if (walls.is_outside(ps[k].x))
       core::throw_input_error(prm_file, key,
                               "particle " + std::to_string(k) + " (counting from 0) at " +
                                   position(ps[k].x) + " is outside the mesh",
                               "positions inside the mesh");
+    if (lies_across_walls(walls, ps[k].x, 0.5 * ps[k].diameter, overlap))
+      core::throw_input_error(
+          prm_file, key,
+          "particle " + std::to_string(k) + " (counting from 0) at " + position(ps[k].x) +
+              " overlaps the mesh's walls by " + std::to_string(overlap) +
+              " m, more than " + limit + " of its diameter (placed for other walls?)",
+          "particles that overlap the walls by at most " + limit +
+              " of their diameter (mesh/particle walls: the mesh's faces by default)");
+  }
   InitialContacts contacts;
-  const std::string limit =
-      std::to_string(static_cast<int>(100 * max_initial_overlap_fraction)) + " %";
   // Pairs by cell binning: cells of the largest diameter, each particle against the
   // particles of its own and the 26 neighbouring cells.
   double dmax = 0;

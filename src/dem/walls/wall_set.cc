@@ -169,6 +169,63 @@ bool WallSet::is_outside(const Vec3 &x) const
   return false;
 }
 
+double WallSet::mesh_wall_overlap(const Vec3 &x, double r) const
+{
+  double deepest = -std::numeric_limits<double>::infinity();
+  for (unsigned int w = 0; w < first_floating; ++w)
+  {
+    const auto &g = walls[w];
+    if (!is_candidate(w, x, r))
+      continue;
+    if (g.kind == WallGeometry::mesh_cylinder)
+    {
+      const Vec3 d = x - g.point;
+      const double a = dot(d, g.normal);
+      deepest = std::max(deepest, r - (g.radius - norm(d - a * g.normal)));
+    }
+    else
+      deepest = std::max(deepest, r + dot(x - g.point, g.normal));
+  }
+  return deepest;
+}
+
+bool WallSet::has_exact_cylinder() const
+{
+  for (unsigned int w = 0; w < first_floating; ++w)
+    if (walls[w].kind == WallGeometry::mesh_cylinder)
+      return true;
+  return false;
+}
+
+double WallSet::domain_volume() const
+{
+  double cylinders = 0, polyhedron = 0;
+  for (unsigned int w = 0; w < first_floating; ++w)
+  {
+    const auto &g = walls[w];
+    if (g.kind == WallGeometry::mesh_cylinder)
+    {
+      cylinders += M_PI * g.radius * g.radius * (g.axial_max - g.axial_min);
+      continue;
+    }
+    // Each face's area projected on the plane: half the sum of its edges' cross
+    // products (a planar polygon's vector area), along the normal.
+    double area = 0;
+    for (const auto &poly : faces[w])
+    {
+      Vec3 twice;
+      const std::size_t nv = poly.vertices.size();
+      for (std::size_t k = 0; k < nv; ++k)
+        twice += cross(poly.vertices[k], poly.vertices[(k + 1) % nv]);
+      area += 0.5 * std::abs(dot(twice, g.normal));
+    }
+    polyhedron += dot(g.point, g.normal) * area / 3.0;
+  }
+  // The exact cylinder's end planes close it over the disc, not over the polygon of
+  // their faces: the cylinder is the domain.
+  return cylinders > 0 ? cylinders : polyhedron;
+}
+
 std::string WallSet::describe() const
 {
   std::ostringstream os;

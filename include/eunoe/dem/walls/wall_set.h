@@ -1,12 +1,17 @@
 #pragma once
-// The walls a particle can touch: the mesh boundary as analytic surfaces (planes bounded
-// by their faces, and cylinders: core::extract_boundary_surfaces) and the floating walls
-// (infinite planes, active between their start and end times).
+// The walls a particle can touch: the mesh boundary (its flat faces grouped into planes,
+// or, as an option, the exact cylinder of subdivided_cylinder:
+// core::extract_boundary_surfaces) and the floating walls (infinite planes, active
+// between their start and end times).
 //
-// Contact with a mesh plane counts only where the particle's centre projects inside the
-// plane's faces. For a convex domain (the thesis's column) every contact is then counted
-// exactly once; concave edges (floor meets hull) give one contact per surface, as they
-// should. Convex edges of a non-convex gmsh mesh are not treated as edges.
+// A mesh plane is a candidate for a particle whose centre projects within the contact
+// reach of one of the plane's faces, so that a particle near the edge between two faces
+// finds both (what Lethe calls "expand particle-wall contact search", always on here);
+// its contact is with the plane. In a convex domain (the column: its Q1 faces, whose
+// convex edges turn by 22.5 or 45 degrees) the plane beyond a face's edge lies outside
+// the domain, so an overlap with it is real; concave edges (floor meets hull) give one
+// contact per surface, as they should. Convex edges of a non-convex gmsh mesh are not
+// treated as edges.
 
 #include <eunoe/core/mesh.h>
 #include <eunoe/dem/parameters/floating_wall_parameters.h>
@@ -45,6 +50,17 @@ public:
   bool is_candidate(unsigned int w, const Vec3 &x, double reach) const;
   /// Whether the centre @p x lies outside the mesh domain (the particle is lost).
   bool is_outside(const Vec3 &x) const;
+  /// The deepest overlap (m) of a sphere of radius @p r at @p x with the mesh's walls
+  /// (the planes it is a candidate of at reach @p r, the cylinder); <= 0 where it
+  /// touches none. The floating walls are not counted.
+  double mesh_wall_overlap(const Vec3 &x, double r) const;
+  /// The volume (m^3) of the region the mesh's walls enclose: with flat faces, the
+  /// polyhedron of the planes' faces (divergence theorem, V = 1/3 sum_f (x_f . n_f) A_f);
+  /// with the exact cylinder of subdivided_cylinder, pi R^2 times its length (its end
+  /// planes close it).
+  double domain_volume() const;
+  /// Whether the mesh's hull is the exact cylinder (mesh/particle walls).
+  bool has_exact_cylinder() const;
 
   const std::vector<WallGeometry> &geometry() const { return walls; }
   std::size_t size() const { return walls.size(); }
