@@ -46,6 +46,10 @@ expect_error list_overlap 's|    set number                            = 10|    
 expect_error list_type 's|    set number                            = 10|    set number = 0|;s|  set insertion method                               = non_uniform|'"$list"'\n  set list type = 0, 3|' "list type.*particle 1 has type 3, which is not declared"
 printf 'x,y,z\n0.01,0.02,0.02\n0.02,0.02,0.09\n' > outside.csv
 expect_error file_outside 's|    set number                            = 10|    set number = 0|;s|  set insertion method                               = non_uniform|  set insertion method = file\n  set insertion file name = outside.csv|' "insertion file name \('outside.csv'\).*particle 1 \(counting from 0\) at \(0.02, 0.02, 0.09\) is outside the mesh"
+# A listed particle (d = 3 mm) 1 mm from the wall x = 0 overlaps it by a sixth of its
+# diameter (more than a contact's 10 %); the exact cylinder on a box.
+expect_error list_across_wall 's|    set number                            = 10|    set number = 1|;s|  set insertion method                               = non_uniform|  set insertion method = list\n  set list x = 0.001\n  set list y = 0.02\n  set list z = 0.02|' "insertion info/list x, list y, list z.*particle 0 \(counting from 0\) at \(0.001, 0.02, 0.02\) overlaps the mesh's walls by 0.0005.*more than 10 % of its diameter"
+expect_error exact_cylinder_box 's|  set grid type      = hyper_rectangle|  set particle walls = exact_cylinder\n  set grid type = hyper_rectangle|' "mesh/particle walls.*exact_cylinder needs a cylinder mesh"
 expect_error restitution_above_one 's|restitution coefficient particles = 0.9|restitution coefficient particles = 1.2|' "restitution coefficient particles.*0\.*1"
 expect_error negative_diameter 's|set diameter                          = 0.003|set diameter = -0.003|' "diameter.*(0|positive)"
 expect_error missing_mesh_file 's|  set grid type      = hyper_rectangle|  set type = gmsh\n  set file name = no-such-mesh.msh|' "mesh/file name.*no-such-mesh.msh"
