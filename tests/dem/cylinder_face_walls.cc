@@ -7,6 +7,8 @@
 //   (c) in the edge between two faces, pushed along the bisector: two contacts, each
 //       carrying m g / (2 cos(pi/8)) (no friction), so each overlap is the static overlap
 //       times (1 / (2 cos(pi/8)))^(2/3) (within 1 %).
+// In each case the mesh's walls carry the sphere's weight (DEMSolver::wall_contact_forces,
+// the diagnostic of the support budget) within 1e-6.
 // The faces are taken from the triangulation itself (core::create_triangulation of the
 // same mesh section), so the test does not assume where deal.II puts the vertices.
 
@@ -111,6 +113,14 @@ std::unique_ptr<DEMSolver> rest(const Vec3 &x, const Vec3 &g)
   return s;
 }
 
+/// The mesh walls' contact force on the sphere at rest against gravity along @p down.
+void check_weight_carried(const DEMSolver &s, const Vec3 &down, const std::string &where)
+{
+  const Vec3 mesh_walls = s.wall_contact_forces().first;
+  check_close("the walls carry the weight " + where + " (N)", -dot(mesh_walls, down),
+              sphere_mass() * g, 1e-6);
+}
+
 /// Overlap of the sphere at @p x with the plane of @p f.
 double face_overlap(const Vec3 &x, const HullFace &f)
 {
@@ -146,6 +156,7 @@ int main(int argc, char **argv)
     check_close("overlap with the face " + where + " (m)", face_overlap(p.x[0], a),
                 static_overlap(), 0.01);
     check("one wall contact " + where, s->wall_contact_count() == 1);
+    check_weight_carried(*s, a.normal, where);
   }
 
   // (c) the edge between a and b, pushed along the bisector of their normals.
@@ -165,6 +176,7 @@ int main(int argc, char **argv)
       check_close("overlap with the second face at the edge (m)", face_overlap(p.x[0], b),
                   expected, 0.01);
       check("two wall contacts at the edge", s->wall_contact_count() == 2);
+      check_weight_carried(*s, bisector, "at the edge");
     }
   }
   return report();
