@@ -39,3 +39,9 @@ eunoe_add_test(NAME coupling_exchange_identities SOURCES exchange_identities.cc
                LIBRARIES ${_coupling_libs} RANKS 2 TIMEOUT 300)
 eunoe_add_test(NAME coupling_lift_budget SOURCES lift_budget.cc
                LIBRARIES ${_coupling_libs} TIMEOUT 900)
+# One column for the DEM and the fluid: the volume check and the checkpoint of another
+# hull refused, a checkpoint packed in the mesh's faces accepted (issue 18, section 1).
+eunoe_add_test(NAME coupling_domain_check SOURCES domain_check.cc LIBRARIES core TIMEOUT 120)
+if(TARGET eunoe-fluid-particles)
+  add_dependencies(test_coupling_domain_check eunoe-fluid-particles eunoe-particles)
+endif()

@@ -63,7 +63,8 @@ void set(dealii::ParameterHandler &prm, const std::string &section, const std::s
   prm.leave_subsection();
 }
 
-/// The packing of examples/dem-packing into @p out (its checkpoint dem.checkpoint).
+/// The packing of examples/dem-packing into @p out, its checkpoint at <out>dem.checkpoint
+/// (the DEM's prefix is relative to the working folder, as in Lethe).
 void pack(const std::string &out)
 {
   const std::string file = source_dir() + "/examples/dem-packing/packing.prm";
@@ -72,6 +73,7 @@ void pack(const std::string &out)
   core::parse_parameter_file(prm, file);
   set(prm, "simulation control", "output path", out);
   set(prm, "simulation control", "output frequency", "0");
+  set(prm, "restart", "filename", out + "dem");
   dem::DEMSolver solver(MPI_COMM_SELF);
   solver.parse_parameters(prm, file);
   solver.run();
@@ -114,6 +116,7 @@ bool run_model(const std::string &out, const std::string &model, const double ti
   set(prm, "simulation control", "time end", std::to_string(time_end));
   set(prm, "cfd-dem", "vans model", model);
   set(prm, "cfd-dem", "pressure force model", pressure_model);
+  set(prm, "void fraction", "dem file name", out + "dem");
   CFDDEMSolver s(MPI_COMM_SELF);
   s.parse_parameters(prm, file);
   s.setup();

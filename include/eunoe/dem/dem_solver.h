@@ -49,6 +49,14 @@ public:
     external_forces = std::move(f);
   }
 
+  /// Called by setup() with the walls, before anything is read or written: the coupling
+  /// refuses there a DEM domain that is not the fluid mesh's (coupling/locate/
+  /// domain_check.h).
+  void set_domain_check(std::function<void(const WallSet &)> f)
+  {
+    domain_check = std::move(f);
+  }
+
   /// The particles keep the fluid force's parts (ParticleStorage::fluid_drag, ...) and
   /// the output writes them with the total fluid force (the coupling; before setup()).
   void keep_fluid_force_parts()
@@ -139,6 +147,7 @@ private:
   double contacts = 0;
   unsigned long n_wall_contacts = 0;
   std::function<void(ParticleStorage &, double)> external_forces;
+  std::function<void(const WallSet &)> domain_check;
   /// subsection timer: wall time per part of the step (type iteration: at every log
   /// line; end: once at the end; none: not measured).
   dealii::ConditionalOStream timer_stream{std::cout, false};
