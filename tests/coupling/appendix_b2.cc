@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 using namespace eunoe::coupling;
@@ -37,6 +38,11 @@ bool check(const std::string &dir, const std::string &name)
                   std::abs(c.void_fraction.smoothing_factor - 2.8387584e-5) < 1e-15 &&
                   !c.void_fraction.bound_void_fraction;
   std::printf("  coupling keys as printed: %s\n", ok ? "ok" : "FAILED");
+  // 'dem file name' is taken relative to the working folder (as in Lethe): an empty one,
+  // so that no other test's ./dem.checkpoint is found.
+  const auto here = std::filesystem::current_path();
+  std::filesystem::create_directories("appendix-b2-empty");
+  std::filesystem::current_path("appendix-b2-empty");
   std::string message;
   try
   {
@@ -47,6 +53,7 @@ bool check(const std::string &dir, const std::string &name)
   {
     message = e.what();
   }
+  std::filesystem::current_path(here);
   const bool stops = message.find(name) != std::string::npos &&
                      message.find("void fraction/dem file name") != std::string::npos &&
                      message.find("dem.checkpoint") != std::string::npos;

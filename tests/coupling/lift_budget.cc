@@ -13,13 +13,15 @@
 //     the hull) are carried by the fluid for at least half their buoyant weight (a
 //     packed static annulus rests on the distributor: 0.13 in the issue's model-B run).
 // Model A's pressure force identity (filtered) holds at every step to 1e-10 relative.
-// Measured on this branch alone, where the DEM's hull is still the true cylinder and the
-// fluid's the inscribed octagon (issue 18 section 1, another branch): the budget closes
-// (-0.14 % A, +0.26 % B) and the identity holds (1.1e-13), but dp is 18 % (A) / 27 % (B)
-// low, drifting (9 % / 16 % between the halves), and model B's outer ring is carried by
-// the fluid for 0.39 of its weight: those assertions fail until the hull is the mesh's
-// faces. With the centre-point pressure force (argument 3 = centre_point; the code of
-// 4fab0a6) model A's budget misses by 2.2 %: the particles' excess pressure force.
+// Measured with both fixes of issue 18 (2026-12-17): dp -1.25 % (A) / -1.70 % (B), the
+// budget -0.8 % / -0.4 %, the halves within 0.07 % / 0.03 %, the outer ring carried by
+// the fluid for 1.02 / 1.03 of its weight, the identity to 1.2e-13. Seen failing first:
+// with the DEM's hull still the true cylinder (the fluid's the inscribed octagon) the
+// budget closed (-0.14 % A, +0.26 % B) but dp was 18 % (A) / 27 % (B) low, drifting
+// (9 % / 16 % between the halves), and model B's outer ring was carried by the fluid for
+// 0.39 of its weight. With the centre-point pressure force (argument 3 = centre_point;
+// the code of 4fab0a6) model A's budget misses by 2.2 %: the particles' excess pressure
+// force.
 // About 4 core-minutes (the packing 0.6 s of DEM, then 2 x 2 s coupled).
 // Arguments: [time end (2)] [models (modelA,modelB)] [pressure force model (filtered)].
 #include <eunoe/core/parameter_file.h>
