@@ -45,6 +45,19 @@ inline dem::Vec3 to_vec3(const Tensor<1, 3> &t)
 {
   return {t[0], t[1], t[2]};
 }
+/// @p sum += @p b, part by part (the final report's mean of the support budget).
+void add_budget(SupportBudget &sum, const SupportBudget &b)
+{
+  sum.weight += b.weight;
+  sum.fluid += b.fluid;
+  sum.distributor += b.distributor;
+  sum.walls += b.walls;
+  sum.momentum_rate += b.momentum_rate;
+  sum.dp_area += b.dp_area;
+  sum.constrained += b.constrained;
+  sum.pressure_mismatch += b.pressure_mismatch;
+  sum.viscous_solid += b.viscous_solid;
+}
 } // namespace
 
 CFDDEMSolver::CFDDEMSolver(MPI_Comm c) : comm(c)
@@ -614,15 +627,7 @@ void CFDDEMSolver::run()
       const SupportBudget b = support_budget(bed.pressure_drop);
       if (time() >= t_mean - 1e-9 * dt)
       {
-        mean.weight += b.weight;
-        mean.fluid += b.fluid;
-        mean.distributor += b.distributor;
-        mean.walls += b.walls;
-        mean.momentum_rate += b.momentum_rate;
-        mean.dp_area += b.dp_area;
-        mean.constrained += b.constrained;
-        mean.pressure_mismatch += b.pressure_mismatch;
-        mean.viscous_solid += b.viscous_solid;
+        add_budget(mean, b);
         ++n_mean;
       }
       if (rank == 0)
