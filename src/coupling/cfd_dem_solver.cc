@@ -216,15 +216,7 @@ void CFDDEMSolver::setup()
   dem->keep_wall_forces();
   fluid->set_particle_force_density([this] { return particle_force_density(); });
   // The fluid force of the last fluid step, held constant over its DEM steps.
-  dem->set_external_forces(
-      [](dem::ParticleStorage &p, double)
-      {
-        for (unsigned int k = 0; k < p.n_owned; ++k)
-        {
-          p.force[k] += p.fluid_force[k];
-          p.torque[k] += p.fluid_torque[k];
-        }
-      });
+  dem->add_fluid_forces();
   dem->setup();
   // A checkpoint of another mesh: the DEM drops the particles outside this one.
   if (dem->lost_particles() > 0)

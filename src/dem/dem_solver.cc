@@ -118,8 +118,13 @@ void DEMSolver::setup()
   if (prm.timer.type != "none")
   {
     timer_stream.set_condition(rank == 0);
-    timer = std::make_unique<dealii::TimerOutput>(
-        comm, timer_stream, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    // Each rank times its own sections (MPI_COMM_SELF): a TimerOutput on the
+    // communicator synchronises the ranks at the start and end of every section, 8
+    // collectives per DEM step that also hide where the ranks wait for each other.
+    // print_timer_summary() gathers the statistics once, at the end.
+    timer = std::make_unique<dealii::TimerOutput>(MPI_COMM_SELF, timer_stream,
+                                                  dealii::TimerOutput::never,
+                                                  dealii::TimerOutput::wall_times);
   }
   print_summary();
   if (rank == 0 && ratio > 0.2)
@@ -207,16 +212,9 @@ void DEMSolver::insert_particles()
   need_rebuild = true;
 }
 
-bool DEMSolver::displacement_exceeds_half_skin() const
+bool DEMSolver::displacement_exceeds_half_skin(const double moved2) const
 {
-  const double lim2 = 0.25 * skin * skin;
-  int local = 0;
-  for (unsigned int k = 0; k < p.n_owned; ++k)
-    if (norm2(p.x[k] - p.x_at_build[k]) > lim2)
-    {
-      local = 1;
-      break;
-    }
+  const int local = moved2 > 0.25 * skin * skin;
   int global = local;
   if (decomposition.n_ranks() > 1)
     MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, comm);
@@ -269,11 +267,18 @@ void DEMSolver::compute_forces(double history_dt)
 {
   const auto &g = prm.physical_properties.gravity;
   const Vec3 grav = {g[0], g[1], g[2]};
-  for (unsigned int k = 0; k < p.n_owned; ++k)
-  {
-    p.force[k] = p.mass[k] * grav;
-    p.torque[k] = Vec3();
-  }
+  if (with_fluid_forces)
+    for (unsigned int k = 0; k < p.n_owned; ++k)
+    {
+      p.force[k] = p.mass[k] * grav + p.fluid_force[k];
+      p.torque[k] = p.fluid_torque[k];
+    }
+  else
+    for (unsigned int k = 0; k < p.n_owned; ++k)
+    {
+      p.force[k] = p.mass[k] * grav;
+      p.torque[k] = Vec3();
+    }
   for (std::size_t k = p.n_owned; k < p.size(); ++k)
   {
     p.force[k] = Vec3();
@@ -286,8 +291,6 @@ void DEMSolver::compute_forces(double history_dt)
       contact_model->add_wall_forces(p, wall_contacts, walls, properties, history_dt,
                                      wall_forces ? wall_force_sum.data() : nullptr);
   wall_force_count += wall_forces;
-  if (external_forces)
-    external_forces(p, time());
 }
 
 void DEMSolver::reset_wall_forces()
@@ -333,16 +336,17 @@ void DEMSolver::advance(unsigned long n_steps)
 void DEMSolver::advance_one(double h)
 {
   const auto &sc = prm.simulation_control;
+  double moved2;
   {
     const auto t = section("integration");
-    integrator->before_forces(p, h);
+    moved2 = integrator->before_forces(p, h);
   }
   {
     const auto t = section("contact search and ghosts");
     if (!need_rebuild)
       need_rebuild = prm.model.contact_detection.method == "constant"
                          ? step_number % prm.model.contact_detection.frequency == 0
-                         : displacement_exceeds_half_skin();
+                         : displacement_exceeds_half_skin(moved2);
     if (need_rebuild)
       rebuild();
     else
@@ -453,8 +457,20 @@ void DEMSolver::run()
        << mean[1] << ", " << mean[2] << ") m\n";
     std::cout << os.str() << std::flush;
   }
-  if (timer)
-    timer->print_summary();
+  print_timer_summary();
+}
+
+void DEMSolver::print_timer_summary() const
+{
+  if (!timer)
+    return;
+  timer->print_summary();
+  if (decomposition.n_ranks() > 1)
+  {
+    if (rank == 0)
+      std::cout << "DEM sections over the ranks (wall time: minimum, mean, maximum):\n";
+    timer->print_wall_time_statistics(comm);
+  }
 }
 
 void DEMSolver::log_progress()

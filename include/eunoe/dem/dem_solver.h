@@ -42,12 +42,10 @@ public:
   /// Advances @p n_steps time steps (with the log, output and checkpoint schedule).
   void advance(unsigned long n_steps);
 
-  /// Forces added to the owned particles at every step after the contact forces (the
-  /// coupling's fluid forces); null for none.
-  void set_external_forces(std::function<void(ParticleStorage &, double time)> f)
-  {
-    external_forces = std::move(f);
-  }
+  /// Adds the particles' fluid force and torque columns (ParticleStorage::fluid_force,
+  /// fluid_torque: the coupling's, held over the DEM steps of a fluid step) at every
+  /// step, in the loop that starts the forces from m g (no separate pass).
+  void add_fluid_forces() { with_fluid_forces = true; }
 
   /// Called by setup() with the walls, before anything is read or written: the coupling
   /// refuses there a DEM domain that is not the fluid mesh's (coupling/locate/
@@ -98,13 +96,10 @@ public:
   double rayleigh_time_step() const;
   unsigned long rebuilds() const { return n_rebuilds; }
   /// The wall times of the step's sections (contact search, contact forces,
-  /// integration, ...) on rank 0, when subsection timer asks for them: for a driver
+  /// integration, ...) on rank 0, when subsection timer asks for them, and on several
+  /// ranks their minimum, mean and maximum over the ranks (collective): for a driver
   /// that calls advance() instead of run().
-  void print_timer_summary() const
-  {
-    if (timer)
-      timer->print_summary();
-  }
+  void print_timer_summary() const;
   /// Writes a checkpoint now (after a rebuild, see checkpoint.h).
   void checkpoint();
 
@@ -146,7 +141,7 @@ private:
   unsigned long n_rebuilds = 0;
   double contacts = 0;
   unsigned long n_wall_contacts = 0;
-  std::function<void(ParticleStorage &, double)> external_forces;
+  bool with_fluid_forces = false;
   std::function<void(const WallSet &)> domain_check;
   /// subsection timer: wall time per part of the step (type iteration: at every log
   /// line; end: once at the end; none: not measured).
@@ -165,7 +160,9 @@ private:
   void insert_particles();
   void rebuild();
   void compute_forces(double history_dt);
-  bool displacement_exceeds_half_skin() const;
+  /// @p moved2: this rank's largest squared displacement since the last rebuild (from
+  /// the integrator's drift); collective.
+  bool displacement_exceeds_half_skin(double moved2) const;
   void schedule_load_balancing();
   void print_summary() const;
   void log_progress();

@@ -5,12 +5,30 @@
 #include <eunoe/dem/contact/rolling_resistance.h>
 #include <eunoe/dem/contact/tangential_history.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace eunoe::dem
 {
 namespace
 {
+/// One block of touching contacts as contiguous arrays (structure of arrays): the
+/// gathered inputs, then the outputs. 128 contacts fill 31 KB, inside the L1/L2 caches.
+struct ContactBlock
+{
+  static constexpr std::size_t size = 128;
+  // Inputs: x_j - x_i, radii, masses, v_i - v_j, spins, history, pair-property index.
+  alignas(64) double dx[size], dy[size], dz[size], ri[size], rj[size], mi[size], mj[size];
+  alignas(64) double vx[size], vy[size], vz[size];
+  alignas(64) double wix[size], wiy[size], wiz[size], wjx[size], wjy[size], wjz[size];
+  alignas(64) double hx[size], hy[size], hz[size];
+  alignas(64) int pair[size];
+  // Outputs: force on i (j gets minus it), torques on i and j; hx..hz are updated.
+  alignas(64) double fx[size], fy[size], fz[size];
+  alignas(64) double tix[size], tiy[size], tiz[size], tjx[size], tjy[size], tjz[size];
+};
+
 template <class PPLaw, class PWLaw, class Rolling>
 class ContactForceModelImpl final : public ContactForceModel
 {
@@ -18,69 +36,211 @@ public:
   double add_pair_forces(ParticleStorage &p, PairList &pairs,
                          const ContactPropertyTable &table, double dt) const override
   {
+    const std::size_t n = pairs.size();
+    pairs.touching.resize(n);
+    const std::size_t m = find_touching(p, pairs);
+    clear_ended_histories(pairs, m);
+    const double contacts = touching_pair_forces(p, pairs, m, table, dt);
+    // This evaluation's list is the next one's last (a swap: no allocation).
+    std::swap(pairs.touching, pairs.touching_last);
+    pairs.n_touching_last = m;
+    pairs.touching_last_known = true;
+    return contacts;
+  }
+
+  /// Pass 1: the candidates whose spheres overlap, compressed into pairs.touching in
+  /// list order; returns their number. Branch-free: whether a candidate touches is
+  /// unpredictable (8-65 % of them do), and this loop reads only the two indices, the
+  /// positions and the radii.
+  static std::size_t find_touching(const ParticleStorage &p, PairList &pairs)
+  {
     const Vec3 *__restrict x = p.x.data();
-    const Vec3 *__restrict v = p.v.data();
-    const Vec3 *__restrict w = p.omega.data();
-    Vec3 *__restrict f = p.force.data();
-    Vec3 *__restrict tq = p.torque.data();
     const double *__restrict r = p.radius.data();
-    const double *__restrict m = p.mass.data();
-    const std::int32_t *__restrict type = p.type.data();
     const std::uint32_t *__restrict pa = pairs.a.data();
     const std::uint32_t *__restrict pb = pairs.b.data();
-    Vec3 *__restrict hist = pairs.hist.data();
-    const PairProperties *props = table.data();
-    const unsigned int stride = table.row_stride();
-    const std::uint32_t n_owned = p.n_owned;
+    std::uint32_t *__restrict touch = pairs.touching.data();
     const std::size_t n = pairs.size();
-    double contacts = 0;
+    std::size_t m = 0;
     for (std::size_t k = 0; k < n; ++k)
     {
       const std::uint32_t i = pa[k], j = pb[k];
-      const Vec3 d = {x[j].x - x[i].x, x[j].y - x[i].y, x[j].z - x[i].z};
+      const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;
       const double rs = r[i] + r[j];
-      const double d2 = d.x * d.x + d.y * d.y + d.z * d.z;
-      if (d2 >= rs * rs)
-      {
+      touch[m] = static_cast<std::uint32_t>(k);
+      m += dx * dx + dy * dy + dz * dz < rs * rs;
+    }
+    return m;
+  }
+
+  /// Zeroes the history of every candidate that touched at the last evaluation and no
+  /// longer does (a merge of two sorted lists); after a rebuild, of every candidate not
+  /// touching now.
+  static void clear_ended_histories(PairList &pairs, const std::size_t m)
+  {
+    const std::uint32_t *touch = pairs.touching.data();
+    Vec3 *hist = pairs.hist.data();
+    std::size_t q = 0;
+    if (!pairs.touching_last_known)
+    {
+      for (std::size_t k = 0; k < pairs.size(); ++k)
+        if (q < m && touch[q] == k)
+          ++q;
+        else
+          hist[k] = Vec3();
+      return;
+    }
+    const std::uint32_t *last = pairs.touching_last.data();
+    for (std::size_t l = 0; l < pairs.n_touching_last; ++l)
+    {
+      const std::uint32_t k = last[l];
+      while (q < m && touch[q] < k)
+        ++q;
+      if (q == m || touch[q] != k)
         hist[k] = Vec3();
-        continue;
+    }
+  }
+
+  /// Pass 2: the forces and torques of the m touching pairs, in blocks of
+  /// `ContactBlock::size` contacts: gathered into contiguous arrays, computed in a loop
+  /// without branches that the compiler vectorises (the laws use selects, see
+  /// hertz_mindlin_limit_overlap.h), then scattered onto the particles, one contact at a
+  /// time (two contacts of a block may share a particle).
+  static double touching_pair_forces(ParticleStorage &p, PairList &pairs,
+                                     const std::size_t m, const ContactPropertyTable &table,
+                                     const double dt)
+  {
+    Vec3 *__restrict f = p.force.data();
+    Vec3 *__restrict tq = p.torque.data();
+    const std::uint32_t *__restrict pa = pairs.a.data();
+    const std::uint32_t *__restrict pb = pairs.b.data();
+    const std::uint32_t *__restrict touch = pairs.touching.data();
+    Vec3 *__restrict hist = pairs.hist.data();
+    const PairProperties *__restrict props = table.data();
+    const int stride = static_cast<int>(table.row_stride());
+    const std::uint32_t n_owned = p.n_owned;
+    ContactBlock b;
+    double contacts = 0;
+    for (std::size_t first = 0; first < m; first += ContactBlock::size)
+    {
+      const std::size_t nb = std::min(ContactBlock::size, m - first);
+      const std::uint32_t *__restrict tb = touch + first;
+      gather_block(b, nb, tb, p, pairs, stride);
+      compute_block(b, nb, props, dt);
+      for (std::size_t q = 0; q < nb; ++q)
+      {
+        const std::uint32_t k = tb[q], i = pa[k], j = pb[k];
+        contacts += (i < n_owned && j < n_owned) ? 1.0 : 0.5;
+        f[i].x += b.fx[q];
+        f[i].y += b.fy[q];
+        f[i].z += b.fz[q];
+        f[j].x -= b.fx[q];
+        f[j].y -= b.fy[q];
+        f[j].z -= b.fz[q];
+        tq[i].x += b.tix[q];
+        tq[i].y += b.tiy[q];
+        tq[i].z += b.tiz[q];
+        tq[j].x += b.tjx[q];
+        tq[j].y += b.tjy[q];
+        tq[j].z += b.tjz[q];
+        hist[k] = {b.hx[q], b.hy[q], b.hz[q]};
       }
-      contacts += (i < n_owned && j < n_owned) ? 1.0 : 0.5;
+    }
+    return contacts;
+  }
+
+  /// The inputs of the contacts tb[0 .. nb) into the block (GCC vectorises it with
+  /// gathers; its scalar form took 1.2x as long, perf on the settled bed).
+  static void gather_block(ContactBlock &b, const std::size_t nb,
+                           const std::uint32_t *__restrict tb, const ParticleStorage &p,
+                           const PairList &pairs, const int stride)
+  {
+    const Vec3 *__restrict x = p.x.data();
+    const Vec3 *__restrict v = p.v.data();
+    const Vec3 *__restrict w = p.omega.data();
+    const double *__restrict r = p.radius.data();
+    const double *__restrict mass = p.mass.data();
+    const std::int32_t *__restrict type = p.type.data();
+    const std::uint32_t *__restrict pa = pairs.a.data();
+    const std::uint32_t *__restrict pb = pairs.b.data();
+    const Vec3 *__restrict hist = pairs.hist.data();
+    for (std::size_t q = 0; q < nb; ++q)
+    {
+      const std::uint32_t k = tb[q], i = pa[k], j = pb[k];
+      b.dx[q] = x[j].x - x[i].x;
+      b.dy[q] = x[j].y - x[i].y;
+      b.dz[q] = x[j].z - x[i].z;
+      b.ri[q] = r[i];
+      b.rj[q] = r[j];
+      b.mi[q] = mass[i];
+      b.mj[q] = mass[j];
+      b.vx[q] = v[i].x - v[j].x;
+      b.vy[q] = v[i].y - v[j].y;
+      b.vz[q] = v[i].z - v[j].z;
+      b.wix[q] = w[i].x;
+      b.wiy[q] = w[i].y;
+      b.wiz[q] = w[i].z;
+      b.wjx[q] = w[j].x;
+      b.wjy[q] = w[j].y;
+      b.wjz[q] = w[j].z;
+      b.hx[q] = hist[k].x;
+      b.hy[q] = hist[k].y;
+      b.hz[q] = hist[k].z;
+      b.pair[q] = type[i] * stride + type[j];
+    }
+  }
+
+  /// The contact law on one block (MODELS.md, "DEM contact"): the same arithmetic, in the
+  /// same order, as one contact at a time.
+  static void compute_block(ContactBlock &b, const std::size_t nb,
+                            const PairProperties *__restrict props, const double dt)
+  {
+#pragma GCC ivdep
+    for (std::size_t q = 0; q < nb; ++q)
+    {
+      const Vec3 d = {b.dx[q], b.dy[q], b.dz[q]};
+      const double ri = b.ri[q], rj = b.rj[q], mi = b.mi[q], mj = b.mj[q];
+      const double rs = ri + rj;
+      const double d2 = d.x * d.x + d.y * d.y + d.z * d.z;
       const double dist = std::sqrt(d2);
       const double inv = 1.0 / dist;
       const Vec3 nrm = {d.x * inv, d.y * inv, d.z * inv}; // from i to j
-      const double dn = rs - dist;
+      // Pass 1 found d2 < rs^2; the clamp only guards against a different rounding of
+      // the same expression here (an overlap of zero, not a negative one).
+      const double dn = std::max(rs - dist, 0.0);
+      const Vec3 wi = {b.wix[q], b.wiy[q], b.wiz[q]}, wj = {b.wjx[q], b.wjy[q], b.wjz[q]};
       // Relative velocity of i with respect to j at the contact point.
-      const Vec3 rw = {r[i] * w[i].x + r[j] * w[j].x, r[i] * w[i].y + r[j] * w[j].y,
-                       r[i] * w[i].z + r[j] * w[j].z};
+      const Vec3 rw = {ri * wi.x + rj * wj.x, ri * wi.y + rj * wj.y, ri * wi.z + rj * wj.z};
       const Vec3 c = cross(rw, nrm);
-      const Vec3 vr = {v[i].x - v[j].x + c.x, v[i].y - v[j].y + c.y, v[i].z - v[j].z + c.z};
+      const Vec3 vr = {b.vx[q] + c.x, b.vy[q] + c.y, b.vz[q] + c.z};
       const double vn = dot(vr, nrm);
       const Vec3 vt = {vr.x - vn * nrm.x, vr.y - vn * nrm.y, vr.z - vn * nrm.z};
-      advance_history(hist[k], nrm, vt, dt);
+      Vec3 h = {b.hx[q], b.hy[q], b.hz[q]};
+      advance_history(h, nrm, vt, dt);
       // R* = r_i r_j / (r_i + r_j), m* = m_i m_j / (m_i + m_j), with one division.
-      const double ms = m[i] + m[j];
+      const double ms = mi + mj;
       const double inv_both = 1.0 / (rs * ms);
-      const double r_eff = r[i] * r[j] * ms * inv_both;
-      const double m_eff = m[i] * m[j] * rs * inv_both;
-      const PairProperties &pp = props[type[i] * stride + type[j]];
+      const double r_eff = ri * rj * ms * inv_both;
+      const double m_eff = mi * mj * rs * inv_both;
+      const PairProperties &pp = props[b.pair[q]];
       double fn;
       Vec3 ft;
-      PPLaw::compute(pp, r_eff, m_eff, dn, vn, vt, hist[k], fn, ft);
-      const Vec3 F = {-fn * nrm.x + ft.x, -fn * nrm.y + ft.y, -fn * nrm.z + ft.z};
-      f[i] += F;
-      f[j] -= F;
+      PPLaw::compute(pp, r_eff, m_eff, dn, vn, vt, h, fn, ft);
+      b.fx[q] = -fn * nrm.x + ft.x;
+      b.fy[q] = -fn * nrm.y + ft.y;
+      b.fz[q] = -fn * nrm.z + ft.z;
       // Torques of the tangential force: r_i n x f_t on i, r_j n x f_t on j.
       const Vec3 nt = cross(nrm, ft);
-      const Vec3 mr = Rolling::torque(pp, r_eff, fn, w[i], w[j], nrm, r[i], r[j]);
-      tq[i].x += r[i] * nt.x + mr.x;
-      tq[i].y += r[i] * nt.y + mr.y;
-      tq[i].z += r[i] * nt.z + mr.z;
-      tq[j].x += r[j] * nt.x - mr.x;
-      tq[j].y += r[j] * nt.y - mr.y;
-      tq[j].z += r[j] * nt.z - mr.z;
+      const Vec3 mr = Rolling::torque(pp, r_eff, fn, wi, wj, nrm, ri, rj);
+      b.tix[q] = ri * nt.x + mr.x;
+      b.tiy[q] = ri * nt.y + mr.y;
+      b.tiz[q] = ri * nt.z + mr.z;
+      b.tjx[q] = rj * nt.x - mr.x;
+      b.tjy[q] = rj * nt.y - mr.y;
+      b.tjz[q] = rj * nt.z - mr.z;
+      b.hx[q] = h.x;
+      b.hy[q] = h.y;
+      b.hz[q] = h.z;
     }
-    return contacts;
   }
 
   unsigned long add_wall_forces(ParticleStorage &p, WallContactList &contacts,

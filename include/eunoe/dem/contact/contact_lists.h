@@ -15,12 +15,22 @@ struct PairList
 {
   std::vector<std::uint32_t> a, b;
   std::vector<Vec3> hist;
+  /// The pair kernel's work lists (contact_force_model.cc): the candidates in contact at
+  /// this force evaluation and at the last one, in list order. Only the pairs of the last
+  /// one can hold a nonzero history, so only those whose contact ended are cleared: most
+  /// candidates (92 % of them in a settled bed) never touch, and their history is neither
+  /// read nor written. `touching_last_known` is false after a (re)build, whose histories
+  /// come from the records.
+  std::vector<std::uint32_t> touching, touching_last;
+  std::size_t n_touching_last = 0;
+  bool touching_last_known = false;
   std::size_t size() const { return a.size(); }
   void clear()
   {
     a.clear();
     b.clear();
     hist.clear();
+    touching_last_known = false;
   }
 };
 

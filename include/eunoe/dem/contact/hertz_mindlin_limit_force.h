@@ -16,8 +16,9 @@ struct HertzMindlinLimitForce
     hertz_mindlin_trial_forces(p, r_eff, m_eff, dn, vn, vt, hist, fn, ft);
     const double limit = p.friction * std::abs(fn);
     const double ft2 = norm2(ft);
-    if (ft2 > limit * limit)
-      ft = (limit / std::sqrt(ft2)) * ft;
+    // Branch-free (a factor of exactly 1 when it does not slide): see the other laws.
+    const double s = ft2 > limit * limit ? limit / std::sqrt(ft2) : 1.0;
+    ft = {s * ft.x, s * ft.y, s * ft.z};
   }
 };
 } // namespace eunoe::dem

@@ -20,12 +20,15 @@ struct HertzMindlinLimitOverlap
     const double kt = hertz_mindlin_trial_forces(p, r_eff, m_eff, dn, vn, vt, hist, fn, ft);
     const double limit = p.friction * std::abs(fn);
     const double ft2 = norm2(ft);
-    if (ft2 > limit * limit)
-    {
-      ft = (limit / std::sqrt(ft2)) * ft;
-      const double inv_kt = 1.0 / kt;
-      hist = {-ft.x * inv_kt, -ft.y * inv_kt, -ft.z * inv_kt};
-    }
+    // Branch-free (selects), so that the pair kernel's loop vectorises: a factor of
+    // exactly 1 leaves f_t unchanged when it does not slide.
+    const bool slides = ft2 > limit * limit;
+    const double s = slides ? limit / std::sqrt(ft2) : 1.0;
+    ft = {s * ft.x, s * ft.y, s * ft.z};
+    const double inv_kt = 1.0 / kt;
+    hist.x = slides ? -ft.x * inv_kt : hist.x;
+    hist.y = slides ? -ft.y * inv_kt : hist.y;
+    hist.z = slides ? -ft.z * inv_kt : hist.z;
   }
 };
 } // namespace eunoe::dem

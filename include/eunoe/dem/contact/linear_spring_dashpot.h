@@ -29,11 +29,14 @@ struct LinearSpringDashpot
     ft = {-kt * hist.x - gt * vt.x, -kt * hist.y - gt * vt.y, -kt * hist.z - gt * vt.z};
     const double limit = p.friction * std::abs(fn);
     const double ft2 = norm2(ft);
-    if (ft2 > limit * limit)
-    {
-      ft = (limit / std::sqrt(ft2)) * ft;
-      hist = (-1.0 / kt) * ft;
-    }
+    // Branch-free (a factor of exactly 1 when it does not slide): see the other laws.
+    const bool slides = ft2 > limit * limit;
+    const double s = slides ? limit / std::sqrt(ft2) : 1.0;
+    ft = {s * ft.x, s * ft.y, s * ft.z};
+    const double c = -1.0 / kt;
+    hist.x = slides ? c * ft.x : hist.x;
+    hist.y = slides ? c * ft.y : hist.y;
+    hist.z = slides ? c * ft.z : hist.z;
   }
 };
 } // namespace eunoe::dem

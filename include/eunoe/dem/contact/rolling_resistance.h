@@ -27,9 +27,10 @@ struct ConstantRollingResistance
   {
     const Vec3 w = wi - wj;
     const double wn2 = norm2(w);
-    if (wn2 == 0.0)
-      return Vec3();
-    return (-p.rolling_friction * r_eff * std::abs(fn) / std::sqrt(wn2)) * w;
+    // Branch-free (zero when the particles do not roll), for the vectorised pair loop.
+    const double c =
+        wn2 > 0.0 ? -p.rolling_friction * r_eff * std::abs(fn) / std::sqrt(wn2) : 0.0;
+    return c * w;
   }
 };
 
@@ -42,10 +43,12 @@ struct ViscousRollingResistance
   {
     const Vec3 w = wi - wj;
     const double wn2 = norm2(w);
-    if (wn2 == 0.0)
-      return Vec3();
     const Vec3 vw = cross(wi, ri * n) - cross(wj, rj * n);
-    return (-p.rolling_friction * r_eff * std::abs(fn) * norm(vw) / std::sqrt(wn2)) * w;
+    // Branch-free (zero when the particles do not roll), for the vectorised pair loop.
+    const double c =
+        wn2 > 0.0 ? -p.rolling_friction * r_eff * std::abs(fn) * norm(vw) / std::sqrt(wn2)
+                  : 0.0;
+    return c * w;
   }
 };
 } // namespace eunoe::dem

@@ -22,12 +22,13 @@ inline void advance_history(Vec3 &h, const Vec3 &n, const Vec3 &vt, double dt)
   h.x -= hn * n.x;
   h.y -= hn * n.y;
   h.z -= hn * n.z;
-  if (hn * hn > 1e-10 * h2)
-  {
-    const double hp2 = h2 - hn * hn;
-    const double s = hp2 > 0.0 ? std::sqrt(h2 / hp2) : 0.0;
-    h = s * h;
-  }
+  // Branch-free (a factor of exactly 1 when the rescaling is skipped), so that the pair
+  // kernel's loop vectorises.
+  const double hp2 = h2 - hn * hn;
+  const double s = hn * hn > 1e-10 * h2 ? (hp2 > 0.0 ? std::sqrt(h2 / hp2) : 0.0) : 1.0;
+  h.x *= s;
+  h.y *= s;
+  h.z *= s;
   h.x += vt.x * dt;
   h.y += vt.y * dt;
   h.z += vt.z * dt;
