@@ -168,6 +168,11 @@ void CFDDEMSolver::setup()
   table.build(fluid->dof_handler(), fluid->void_fraction_dof_handler(), comm);
   void_fraction.setup(fluid->void_fraction_dof_handler(), table,
                       prm.void_fraction.smoothing_factor, comm);
+  if (rank == 0)
+    std::cout << "  void fraction: L2 projection with L^2 / h_min^2 = "
+              << std::setprecision(3) << void_fraction.smoothing_ratio()
+              << ", CG preconditioned by " << (void_fraction.uses_ssor() ? "SSOR" : "AMG")
+              << std::setprecision(6) << std::endl;
   solution.reinit(fluid->dof_handler().locally_owned_dofs(), comm);
   eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
   exchange.reinit(table, rho_f, comm);

@@ -74,11 +74,18 @@ void VoidFractionProjection::setup(const DoFHandler<3> &eps_dof,
   }
   matrix_.compress(VectorOperation::add);
   lumped_mass_.compress(VectorOperation::add);
-  TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-  amg_data.elliptic = true;
-  amg_data.higher_order_elements = false;
-  amg_data.smoother_sweeps = 2;
-  amg_.initialize(matrix_, amg_data);
+  smoothing_ratio_ = L2 / (table.min_cell_size() * table.min_cell_size());
+  use_ssor_ = smoothing_ratio_ <= ssor_max_smoothing_ratio;
+  if (use_ssor_)
+    ssor_.initialize(matrix_);
+  else
+  {
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+    amg_data.elliptic = true;
+    amg_data.higher_order_elements = false;
+    amg_data.smoother_sweeps = 2;
+    amg_.initialize(matrix_, amg_data);
+  }
   pcm_.assign(table.n_cells(), 1.0);
 }
 
@@ -112,10 +119,19 @@ unsigned int VoidFractionProjection::project(const std::vector<double> &solid,
     eps.reinit(owned_, comm_);
     eps = 1.0;
   }
-  SolverControl control(1000, tolerance * rhs_.l2_norm());
-  SolverCG<VectorType> cg(control);
-  cg.solve(matrix_, eps, rhs_, amg_);
+  const unsigned int iterations = solve(eps, rhs_);
   constraints_.distribute(eps);
+  return iterations;
+}
+
+unsigned int VoidFractionProjection::solve(VectorType &x, const VectorType &b) const
+{
+  SolverControl control(1000, tolerance * b.l2_norm());
+  SolverCG<VectorType> cg(control);
+  if (use_ssor_)
+    cg.solve(matrix_, x, b, ssor_);
+  else
+    cg.solve(matrix_, x, b, amg_);
   return control.last_step();
 }
 
@@ -162,11 +178,7 @@ void VoidFractionProjection::filter_pressure_gradient(const ReplicatedVector &so
     gradient_rhs_[a].compress(VectorOperation::add);
     const double norm = gradient_rhs_[a].l2_norm();
     if (norm > 0)
-    {
-      SolverControl control(1000, tolerance * norm);
-      SolverCG<VectorType> cg(control);
-      cg.solve(matrix_, gradient_[a], gradient_rhs_[a], amg_);
-    }
+      solve(gradient_[a], gradient_rhs_[a]);
     else
       gradient_[a] = 0;
     constraints_.distribute(gradient_[a]);

@@ -61,6 +61,18 @@ public:
   double pcm(int c) const { return pcm_[c]; }
   /// Relative tolerance of the CG solve.
   static constexpr double tolerance = 1e-12;
+  /// The CG's preconditioner: SSOR while L^2 <= this times h_min^2 (h_min: the smallest
+  /// cell's cube root of volume), AMG beyond. M + L^2 K is then a mass matrix with a
+  /// Laplacian of at most 4 h^2 added, whose condition number stays small, and an SSOR
+  /// sweep costs a fraction of an AMG cycle. Measured on the fluidized alumina bed
+  /// (issue 19, 1 rank): at B.2's L^2 / h_min^2 = 0.49 the three pressure-gradient solves
+  /// take 9 SSOR iterations each against 18 with AMG, 3.3 times faster; at 3.95 and 4.06
+  /// the projection costs 0.018 s (SSOR) and 0.021 s (AMG) per step: the crossover. A
+  /// smoothing length of many cells needs AMG's mesh independence.
+  static constexpr double ssor_max_smoothing_ratio = 4.0;
+  /// L^2 / h_min^2 of this projection, and whether SSOR preconditions it.
+  double smoothing_ratio() const { return smoothing_ratio_; }
+  bool uses_ssor() const { return use_ssor_; }
 
   /// The void fraction's filter applied to the pressure gradient (doc/coupling.md,
   /// "The pressure force"): G_h, the smoothed L2 projection of the dynamic pressure
@@ -85,6 +97,11 @@ private:
   dealii::AffineConstraints<double> constraints_;
   dealii::TrilinosWrappers::SparseMatrix matrix_;
   dealii::TrilinosWrappers::PreconditionAMG amg_;
+  dealii::TrilinosWrappers::PreconditionSSOR ssor_;
+  double smoothing_ratio_ = 0;
+  bool use_ssor_ = false;
+  /// CG on this matrix from the warm start @p x to tolerance x |b|; the iterations.
+  unsigned int solve(VectorType &x, const VectorType &b) const;
   VectorType rhs_, lumped_mass_;
   std::vector<int> cell_index_;                       ///< [owned cell] global active index
   std::vector<double> weights_;                       ///< [owned cell][8] int_K phi_i
