@@ -18,6 +18,9 @@ eunoe_add_test(NAME fluid_ranks SOURCES test_ranks.cc LIBRARIES core fluid RANKS
 # preconditioner = schur: the same solution as ILU with fewer GMRES iterations.
 eunoe_add_test(NAME fluid_schur_preconditioner SOURCES test_schur_preconditioner.cc
                LIBRARIES core fluid RANKS 2 TIMEOUT 200)
+# linear solver/forcing term: Newton stops at the same tolerance, with no more GMRES.
+eunoe_add_test(NAME fluid_forcing_term SOURCES test_forcing_term.cc LIBRARIES core fluid
+               RANKS 2 TIMEOUT 200)
 eunoe_add_test(NAME fluid_bad_input SOURCES test_bad_input.cc LIBRARIES core fluid
                TIMEOUT 60)
 if(TARGET eunoe-fluid)

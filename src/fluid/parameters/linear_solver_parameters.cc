@@ -22,6 +22,13 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
                     "stop when the residual fell by this factor...");
   prm.declare_entry("minimum residual", "1e-12", Patterns::Double(0),
                     "...or is below this");
+  // Eunoe's own key (Lethe has none of this name; doc/fluid.md, "Forcing term").
+  prm.declare_entry("forcing term", "eisenstat_walker",
+                    Patterns::Selection("eisenstat_walker|constant"),
+                    "tolerance of each GMRES inside Newton: constant (relative residual "
+                    "each time) or eisenstat_walker (Eisenstat & Walker 1996, choice 2, "
+                    "at most relative residual, and not below half the non-linear "
+                    "tolerance)");
   prm.declare_entry("ilu preconditioner fill", "0", Patterns::Integer(0),
                     "ILU(k) fill of preconditioner = ilu (Lethe's key; schur has its own)");
   // Eunoe's own key. Inside schur the ILU only has to invert the velocity block, which the
@@ -69,6 +76,7 @@ void LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm,
   max_krylov_vectors = prm.get_integer("max krylov vectors");
   relative_residual = prm.get_double("relative residual");
   minimum_residual = prm.get_double("minimum residual");
+  forcing_term = prm.get("forcing term");
   ilu_fill = prm.get_integer("ilu preconditioner fill");
   schur_ilu_fill = prm.get_integer("schur ilu fill");
   ilu_absolute_tolerance = prm.get_double("ilu preconditioner absolute tolerance");

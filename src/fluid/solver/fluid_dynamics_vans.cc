@@ -87,7 +87,14 @@ private:
 template <int dim>
 FluidDynamicsVANS<dim>::FluidDynamicsVANS(MPI_Comm comm, const FluidParameters &parameters)
     : comm_(comm), prm_(parameters),
-      pcout_(std::cout, Utilities::MPI::this_mpi_process(comm) == 0), triangulation_(comm)
+      pcout_(std::cout, Utilities::MPI::this_mpi_process(comm) == 0), triangulation_(comm),
+      preconditioner_reuse_(prm_.linear_solver.reuse_preconditioner,
+                            prm_.linear_solver.preconditioner_refresh_ratio),
+      forcing_term_(prm_.linear_solver.forcing_term == "constant"
+                        ? ForcingTerm::Type::constant
+                        : ForcingTerm::Type::eisenstat_walker,
+                    prm_.linear_solver.relative_residual,
+                    prm_.linear_solver.minimum_residual, prm_.non_linear_solver.tolerance)
 {
   const std::string &file = prm_.file;
   const unsigned int k = prm_.fem.velocity_order;
@@ -585,24 +592,120 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   system_rhs_.compress(VectorOperation::add);
 }
 
+namespace
+{
+/// The ML parameters of the linear solver subsection; elliptic for the pressure operator
+/// of schur, non-symmetric for the whole Jacobian (amg).
+TrilinosWrappers::PreconditionAMG::AdditionalData
+amg_data(const LinearSolverParameters &ls, const bool elliptic, const bool higher_order)
+{
+  TrilinosWrappers::PreconditionAMG::AdditionalData data;
+  data.elliptic = elliptic;
+  data.higher_order_elements = higher_order;
+  data.n_cycles = ls.amg_n_cycles;
+  data.w_cycle = ls.amg_w_cycles;
+  data.aggregation_threshold = ls.amg_aggregation_threshold;
+  data.smoother_sweeps = ls.amg_smoother_sweeps;
+  return data;
+}
+} // namespace
+
 template <int dim>
-unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
+void FluidDynamicsVANS<dim>::setup_preconditioner()
+{
+  TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
+  const auto &ls = prm_.linear_solver;
+  const bool higher_order = prm_.fem.velocity_order > 1;
+  preconditioner_reuse_.setup_done();
+  if (use_schur_)
+  {
+    if (!schur_preconditioner_)
+    {
+      const auto amg = amg_data(ls, true, higher_order);
+      BlockSchurPreconditioner::ILUData ilu;
+      ilu.fill = ls.schur_ilu_fill;
+      ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
+      ilu.relative_tolerance = ls.ilu_relative_tolerance;
+      schur_preconditioner_ = std::make_unique<BlockSchurPreconditioner>();
+      schur_preconditioner_->initialize(
+          system_matrix_, schur_matrix_, pressure_owned_, pressure_positions_,
+          [this](const types::global_dof_index i) {
+            return static_cast<unsigned int>(dof_component_[relevant_.index_within_set(i)]);
+          },
+          dim, ilu, amg);
+    }
+    else
+      // The kept symbolic data (ILU graph, AMG aggregates) with the new values.
+      schur_preconditioner_->recompute();
+  }
+  else if (ls.preconditioner == "amg")
+  {
+    auto data = amg_data(ls, false, higher_order);
+    data.smoother_overlap = ls.amg_smoother_overlap;
+    data.smoother_type = "ILU";
+    data.coarse_type = "ILU";
+    std::vector<std::vector<bool>> modes;
+    DoFTools::extract_constant_modes(dof_handler_, ComponentMask(dim + 1, true), modes);
+    data.constant_modes = modes;
+    auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+    amg->initialize(system_matrix_, data);
+    preconditioner_ = std::move(amg);
+  }
+  else
+  {
+    auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+    ilu->initialize(system_matrix_, TrilinosWrappers::PreconditionILU::AdditionalData(
+                                        ls.ilu_fill, ls.ilu_absolute_tolerance,
+                                        ls.ilu_relative_tolerance, 0));
+    preconditioner_ = std::move(ilu);
+  }
+}
+
+template <int dim>
+void FluidDynamicsVANS<dim>::run_gmres(SolverControl &control)
+{
+  const auto &ls = prm_.linear_solver;
+  newton_update_ = 0;
+  if (use_schur_)
+  {
+    // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
+    // application of the preconditioner at the end of each solve.
+    SolverFGMRES<VectorType> solver(
+        control, typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
+    solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
+  }
+  else
+  {
+    TrilinosWrappers::SolverGMRES solver(
+        control,
+        TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
+    solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_);
+  }
+}
+
+template <int dim>
+unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix, const double tol,
                                                   const unsigned int newton_iteration,
                                                   const double newton_residual)
 {
   TimerOutput::Scope scope(*timer_, "linear solve");
   const auto &ls = prm_.linear_solver;
-  const double tol =
-      std::max(ls.relative_residual * system_rhs_.l2_norm(), ls.minimum_residual);
   SolverControl control(ls.max_iterations, tol, false, false);
   newton_update_ = 0;
+  if (ls.method == "direct")
+  {
+    TrilinosWrappers::SolverDirect solver(control);
+    solver.solve(system_matrix_, newton_update_, system_rhs_);
+    zero_constraints_.distribute(newton_update_);
+    return control.last_step();
+  }
   // A GMRES that stops at max iters stops the run (issue 10, item 8): going on from an
   // unconverged update hides the failure.
-  const auto solve_or_stop = [&](const auto &solve)
+  const auto solve_or_stop = [&]
   {
     try
     {
-      solve();
+      run_gmres(control);
     }
     catch (const SolverControl::NoConvergence &e)
     {
@@ -616,121 +719,20 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
       throw FluidSolverFailure(m.str());
     }
   };
-  // The ML parameters of the linear solver subsection; elliptic for the pressure operator
-  // of schur, non-symmetric for the whole Jacobian (amg).
-  const auto amg_data = [&](const bool elliptic)
-  {
-    TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic = elliptic;
-    data.higher_order_elements = prm_.fem.velocity_order > 1;
-    data.n_cycles = ls.amg_n_cycles;
-    data.w_cycle = ls.amg_w_cycles;
-    data.aggregation_threshold = ls.amg_aggregation_threshold;
-    data.smoother_sweeps = ls.amg_smoother_sweeps;
-    return data;
-  };
-  if (ls.method == "direct")
-  {
-    TrilinosWrappers::SolverDirect solver(control);
-    solver.solve(system_matrix_, newton_update_, system_rhs_);
-    zero_constraints_.distribute(newton_update_);
-    return control.last_step();
-  }
-  // Builds (or, for schur, recomputes on the kept symbolic data) the preconditioner of
-  // the present Jacobian.
-  const auto setup_preconditioner = [&]
-  {
-    TimerOutput::Scope setup_scope(*timer_, "preconditioner setup");
-    preconditioner_stale_ = false;
-    ++preconditioner_setups_;
-    if (use_schur_)
-    {
-      if (!schur_preconditioner_)
-      {
-        const auto amg = amg_data(true);
-        BlockSchurPreconditioner::ILUData ilu;
-        ilu.fill = ls.schur_ilu_fill;
-        ilu.absolute_tolerance = ls.ilu_absolute_tolerance;
-        ilu.relative_tolerance = ls.ilu_relative_tolerance;
-        schur_preconditioner_ = std::make_unique<BlockSchurPreconditioner>();
-        schur_preconditioner_->initialize(
-            system_matrix_, schur_matrix_, pressure_owned_, pressure_positions_,
-            [this](const types::global_dof_index i) {
-              return static_cast<unsigned int>(
-                  dof_component_[relevant_.index_within_set(i)]);
-            },
-            dim, ilu, amg);
-      }
-      else
-        schur_preconditioner_->recompute();
-    }
-    else if (ls.preconditioner == "amg")
-    {
-      auto data = amg_data(false);
-      data.smoother_overlap = ls.amg_smoother_overlap;
-      data.smoother_type = "ILU";
-      data.coarse_type = "ILU";
-      std::vector<std::vector<bool>> modes;
-      DoFTools::extract_constant_modes(dof_handler_, ComponentMask(dim + 1, true), modes);
-      data.constant_modes = modes;
-      auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-      amg->initialize(system_matrix_, data);
-      preconditioner_ = std::move(amg);
-    }
-    else
-    {
-      auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
-      ilu->initialize(system_matrix_, TrilinosWrappers::PreconditionILU::AdditionalData(
-                                          ls.ilu_fill, ls.ilu_absolute_tolerance,
-                                          ls.ilu_relative_tolerance, 0));
-      preconditioner_ = std::move(ilu);
-    }
-  };
-  const auto solve = [&]
-  {
-    newton_update_ = 0;
-    if (use_schur_)
-    {
-      // Flexible GMRES keeps the preconditioned directions, so the update needs no extra
-      // application of the preconditioner at the end of each solve.
-      SolverFGMRES<VectorType> solver(
-          control,
-          typename SolverFGMRES<VectorType>::AdditionalData(ls.max_krylov_vectors));
-      solver.solve(system_matrix_, newton_update_, system_rhs_, *schur_preconditioner_);
-    }
-    else
-    {
-      TrilinosWrappers::SolverGMRES solver(
-          control,
-          TrilinosWrappers::SolverGMRES::AdditionalData(false, ls.max_krylov_vectors));
-      solver.solve(system_matrix_, newton_update_, system_rhs_, *preconditioner_);
-    }
-  };
-  // Preconditioner reuse (linear solver/reuse preconditioner; doc/fluid.md): a new
-  // Jacobian keeps the preconditioner of an older one while GMRES needs no more than
-  // `preconditioner refresh ratio` times the iterations of the first solve after that
-  // preconditioner was built. In a coupled run each coupling step brings a new
-  // Jacobian (new point terms), whose ILU(1) + AMG set-up cost as much as 15-20 GMRES
-  // iterations, while the matrix changes little from one fluid step to the next.
+  // Preconditioner reuse (solver/preconditioner_reuse.h; doc/fluid.md): in a coupled run
+  // each coupling step brings a new Jacobian (new point terms), whose ILU(1) + AMG set-up
+  // cost as much as 15-20 GMRES iterations, while the matrix changes little from one
+  // fluid step to the next.
   const bool have_preconditioner =
       use_schur_ ? schur_preconditioner_ != nullptr : preconditioner_ != nullptr;
-  bool fresh = false;
-  if (!have_preconditioner ||
-      (new_matrix && (!ls.reuse_preconditioner || refresh_preconditioner_)))
-  {
+  bool fresh = preconditioner_reuse_.needs_setup(have_preconditioner, new_matrix);
+  if (fresh)
     setup_preconditioner();
-    fresh = true;
-  }
-  else if (new_matrix)
-  {
-    preconditioner_stale_ = true;
-    ++preconditioner_reuses_;
-  }
-  if (!fresh && preconditioner_stale_)
+  if (!fresh && preconditioner_reuse_.stale())
   {
     try
     {
-      solve();
+      run_gmres(control);
     }
     catch (const SolverControl::NoConvergence &)
     {
@@ -741,19 +743,13 @@ unsigned int FluidDynamicsVANS<dim>::solve_linear(const bool new_matrix,
     }
   }
   else if (!fresh)
-    solve_or_stop(solve);
+    solve_or_stop();
   if (fresh)
-  {
-    solve_or_stop(solve);
-    reference_iterations_ = control.last_step();
-  }
-  // GMRES counts of a few iterations are set by the tolerance floor (minimum residual)
-  // rather than the preconditioner: the reference is taken as at least 5.
-  refresh_preconditioner_ = control.last_step() > ls.preconditioner_refresh_ratio *
-                                                      std::max(5u, reference_iterations_);
+    solve_or_stop();
+  preconditioner_reuse_.solved(control.last_step(), fresh);
   if (ls.verbose)
     pcout_ << "    linear solver: " << control.last_step() << " iterations, residual "
-           << control.last_value() << std::endl;
+           << control.last_value() << " (tolerance " << tol << ")" << std::endl;
   zero_constraints_.distribute(newton_update_);
   return control.last_step();
 }
@@ -773,6 +769,7 @@ unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
   unsigned int it = 0;
   last_linear_ = 0;
   VectorType owned(owned_, comm_), trial(owned_, comm_);
+  forcing_term_.start();
   if (nl.verbose)
     pcout_ << "  Newton 0: residual " << r << std::endl;
   while (r > nl.tolerance && it < nl.max_iterations)
@@ -782,7 +779,9 @@ unsigned int FluidDynamicsVANS<dim>::solve_nonlinear()
       assemble(true);
       matrix_valid_ = true;
     }
-    last_linear_ += solve_linear(need_matrix, it, r);
+    // The right-hand side is the residual at the iterate (its norm is r).
+    const double linear_tolerance = forcing_term_.linear_tolerance(system_rhs_.l2_norm());
+    last_linear_ += solve_linear(need_matrix, linear_tolerance, it, r);
     have_matrix = false;
     owned = present_solution_;
     // Backtracking on the residual norm: full steps once in the basin of convergence.

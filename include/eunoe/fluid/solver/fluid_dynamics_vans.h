@@ -21,6 +21,8 @@
 
 #include <eunoe/fluid/parameters/fluid_parameters.h>
 #include <eunoe/fluid/solver/block_schur_preconditioner.h>
+#include <eunoe/fluid/solver/forcing_term.h>
+#include <eunoe/fluid/solver/preconditioner_reuse.h>
 #include <eunoe/fluid/solver/vans_assembler.h>
 
 #include <deal.II/base/conditional_ostream.h>
@@ -32,6 +34,7 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -165,7 +168,7 @@ public:
   /// (linear solver/reuse preconditioner).
   std::pair<unsigned long, unsigned long> preconditioner_counts() const
   {
-    return {preconditioner_setups_, preconditioner_reuses_};
+    return {preconditioner_reuse_.setups(), preconditioner_reuse_.reuses()};
   }
   /// The wall times of the solver's sections (assembly, preconditioner set-up, linear
   /// solve, ...) since setup(), on the log's stream: for a driver's `timer/type = end`.
@@ -187,9 +190,16 @@ private:
   /// inhomogeneities of nonzero_constraints_.
   bool inlet_values_changed(double t) const;
   void assemble(bool assemble_matrix);
+  /// The Newton update to the absolute GMRES tolerance @p tolerance (ForcingTerm);
   /// @p newton_iteration and @p newton_residual only name the context of a failure.
-  unsigned int solve_linear(bool new_matrix, unsigned int newton_iteration,
-                            double newton_residual);
+  unsigned int solve_linear(bool new_matrix, double tolerance,
+                            unsigned int newton_iteration, double newton_residual);
+  /// Builds (or, for schur, recomputes on the kept symbolic data) the preconditioner of
+  /// the present Jacobian.
+  void setup_preconditioner();
+  /// GMRES (FGMRES with schur) on the present Jacobian into newton_update_; throws
+  /// SolverControl::NoConvergence.
+  void run_gmres(dealii::SolverControl &control);
   unsigned int solve_nonlinear();
 
   MPI_Comm comm_;
@@ -226,13 +236,8 @@ private:
   bool eps_pending_ = false;
   bool eps_external_ = false; // eps comes from set_void_fraction(), not the function
   bool matrix_valid_ = false;
-  // Preconditioner reuse across Jacobians (solve_linear): the GMRES iterations of the
-  // first solve after the last set-up, whether the next Jacobian gets a new one,
-  // whether the present one was built for an older Jacobian, and the counts of
-  // set-ups and of Jacobians that kept an older preconditioner.
-  unsigned int reference_iterations_ = 0;
-  bool refresh_preconditioner_ = false, preconditioner_stale_ = false;
-  unsigned long preconditioner_setups_ = 0, preconditioner_reuses_ = 0;
+  PreconditionerReuse preconditioner_reuse_; // across Jacobians (solve_linear)
+  ForcingTerm forcing_term_;                 // the GMRES tolerance inside Newton
   bool have_force_ = false, have_beta_ = false;
   CellVectorField force_density_;     // the coupling's, see set_particle_force_density()
   PointTermAssembler point_terms_;    // the coupling's, see set_point_term_assembler()
