@@ -95,9 +95,12 @@ int main(int argc, char **argv)
     formulas = close(ew.linear_tolerance(1.), 0.5) && formulas;               // eta_0
     formulas = close(ew.linear_tolerance(0.1), 0.9 * 0.25 * 0.1) && formulas; // safeguard
     formulas = close(ew.linear_tolerance(1.5e-10), 0.5e-10) && formulas;      // Kelley
-    ew.start();
-    ew.linear_tolerance(1e-4);
-    formulas = close(ew.linear_tolerance(1e-6), 0.9 * 1e-4 * 1e-6) && formulas; // choice 2
+    // Choice 2 itself: eta_0 = 1e-3 leaves the safeguard off, and 0.9 (1e-2)^2 = 9e-5 is
+    // above Kelley's floor 0.5e-10 / 1e-6.
+    ForcingTerm ew2(ForcingTerm::Type::eisenstat_walker, 1e-3, 0., 1e-10);
+    ew2.start();
+    formulas = close(ew2.linear_tolerance(1e-4), 1e-7) && formulas;
+    formulas = close(ew2.linear_tolerance(1e-6), 0.9 * 1e-4 * 1e-6) && formulas;
     ForcingTerm constant(ForcingTerm::Type::constant, 1e-3, 1e-11, 1e-10);
     constant.start();
     formulas = close(constant.linear_tolerance(1e-4), 1e-7) && formulas;
