@@ -17,6 +17,7 @@
 // Run on the ranks ctest gives (2). First, the formulas on a given residual sequence:
 // eta_0 = relative residual; Eisenstat & Walker's safeguard (0.9 eta_{k-1}^2 > 0.1 keeps
 // eta_k up); Kelley's floor 0.5 tolerance / |F_k|; constant: max(rel |F|, minimum).
+#include "packed_column.h"
 #include "parse_case.h"
 
 #include <eunoe/fluid/solver/fluid_dynamics_vans.h>
@@ -45,21 +46,7 @@ struct Result
 Result solve(const std::string &forcing, const double tolerance)
 {
   std::ostringstream t;
-  t << "set dimension = 3\n"
-    << "subsection simulation control\n set method = bdf1\n set time step = 0.001\n"
-    << " set time end = 0.004\n set output frequency = 0\nend\n"
-    << "subsection physical properties\n subsection fluid 0\n"
-    << "  set kinematic viscosity = 0.000000838\n  set density = 996.7775\n end\nend\n"
-    << "subsection mesh\n set type = dealii\n set grid type = subdivided_cylinder\n"
-    << " set grid arguments = 33:0.05:0.55\n set initial refinement = 1\nend\n"
-    << "subsection cfd-dem\n set vans model = modelA\n set grad div = true\n"
-    << " set void fraction time derivative = false\nend\n"
-    << "subsection void fraction\n set mode = function\n subsection function\n"
-    << "  set Function expression = if(x > -0.45 && x < -0.2, 0.4, 1)\n end\nend\n"
-    << "subsection boundary conditions\n set number = 2\n"
-    << " subsection bc 0\n  set id = 0\n  set type = slip\n end\n"
-    << " subsection bc 1\n  set id = 1\n  set type = function\n"
-    << "  subsection u\n   set Function expression = 0.157033\n  end\n end\nend\n"
+  t << test::packed_column_case("0.004")
     << "subsection non-linear solver\n set solver = inexact_newton\n"
     << " set tolerance = " << tolerance << "\n set max iterations = 20\nend\n"
     << "subsection linear solver\n set forcing term = " << forcing << "\n"

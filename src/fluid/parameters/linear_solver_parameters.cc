@@ -23,7 +23,7 @@ void LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
   prm.declare_entry("minimum residual", "1e-12", Patterns::Double(0),
                     "...or is below this");
   // Eunoe's own key (Lethe has none of this name; doc/fluid.md, "Forcing term").
-  prm.declare_entry("forcing term", "eisenstat_walker",
+  prm.declare_entry("forcing term", "constant",
                     Patterns::Selection("eisenstat_walker|constant"),
                     "tolerance of each GMRES inside Newton: constant (relative residual "
                     "each time) or eisenstat_walker (Eisenstat & Walker 1996, choice 2, "

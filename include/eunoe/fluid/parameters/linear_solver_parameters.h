@@ -18,8 +18,8 @@ struct LinearSolverParameters
   double relative_residual = 1e-3;
   double minimum_residual = 1e-12;
   /// The tolerance of each GMRES solve inside Newton (solver/forcing_term.h):
-  /// eisenstat_walker | constant (relative residual at every Newton iteration).
-  std::string forcing_term = "eisenstat_walker";
+  /// constant (relative residual at every Newton iteration) | eisenstat_walker.
+  std::string forcing_term = "constant";
   unsigned int ilu_fill = 0;
   /// ILU(k) fill of the schur preconditioner's velocity-block factorisation (its own key:
   /// `ilu_fill` is Lethe's, for the ILU of the whole Jacobian).
