@@ -570,6 +570,8 @@ void CFDDEMSolver::step()
   dem->advance(prm.cfd_dem.coupling_frequency);
   momentum_rate =
       (particle_momentum_up() - momentum) / fluid_prm.simulation_control.time_step;
+  // The slabs follow the bed's contact work (issue 19): 10 % above the mean moves them.
+  dem->check_work_balance(0.1);
   timing.dem += seconds_since(t);
 }
 
@@ -664,6 +666,8 @@ void CFDDEMSolver::run()
               << ", forces " << timing.forces / s << ", output " << timing.output / s
               << std::endl;
     const auto [setups, reuses] = fluid->preconditioner_counts();
+    std::cout << "DEM slabs rebalanced by contact work " << dem->work_rebalances()
+              << " time(s)" << std::endl;
     std::cout << "Fluid solver per step: " << newton_total / s << " Newton, "
               << linear_total / s << " GMRES iterations; " << setups
               << " preconditioner set-up(s), " << reuses

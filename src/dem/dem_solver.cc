@@ -246,7 +246,16 @@ void DEMSolver::rebuild()
   // 3. Load balancing, migration to the owners.
   if (rebalance_due)
   {
-    decomposition.rebalance(p);
+    if (balance_by_work && records.n_particles() == p.n_owned)
+    {
+      // Each particle's weight: 1 + half its recorded (touching) contacts.
+      std::vector<double> weight(p.n_owned);
+      for (unsigned int k = 0; k < p.n_owned; ++k)
+        weight[k] = 1.0 + 0.5 * (records.offset[k + 1] - records.offset[k]);
+      decomposition.rebalance(p, &weight);
+    }
+    else
+      decomposition.rebalance(p);
     rebalance_due = false;
   }
   decomposition.migrate(p, records);
@@ -291,6 +300,24 @@ void DEMSolver::compute_forces(double history_dt)
       contact_model->add_wall_forces(p, wall_contacts, walls, properties, history_dt,
                                      wall_forces ? wall_force_sum.data() : nullptr);
   wall_force_count += wall_forces;
+}
+
+bool DEMSolver::check_work_balance(const double threshold)
+{
+  if (decomposition.n_ranks() == 1)
+    return false;
+  double w[2] = {p.n_owned + contacts + 0.5 * n_wall_contacts, 0.0};
+  w[1] = w[0];
+  MPI_Allreduce(MPI_IN_PLACE, &w[0], 1, MPI_DOUBLE, MPI_MAX, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &w[1], 1, MPI_DOUBLE, MPI_SUM, comm);
+  const double mean = w[1] / decomposition.n_ranks();
+  if (!(mean > 0) || w[0] / mean - 1.0 <= threshold)
+    return false;
+  balance_by_work = true;
+  rebalance_due = true;
+  rebuild(); // forces and torques travel with the particles: the next half kick is exact
+  ++n_work_rebalances;
+  return true;
 }
 
 void DEMSolver::reset_wall_forces()

@@ -47,6 +47,17 @@ public:
   /// step, in the loop that starts the forces from m g (no separate pass).
   void add_fluid_forces() { with_fluid_forces = true; }
 
+  /// Balances the slabs by contact work, for a driver that calls advance() (the
+  /// coupling): check_work_balance() compares each rank's work, its particles plus half
+  /// the contacts of each (W = n_owned + contacts + wall contacts / 2; a contact costs
+  /// about as much as two particles' integration and bookkeeping, issue 19's profile),
+  /// and when max / mean - 1 exceeds @p threshold moves the cuts at once so that every
+  /// slab holds the same work (each particle weighted 1 + its contacts / 2). The
+  /// particle count alone left one rank of the bed from rest three times the other's
+  /// contact forces. Collective; returns whether it rebalanced.
+  bool check_work_balance(double threshold);
+  unsigned long work_rebalances() const { return n_work_rebalances; }
+
   /// Called by setup() with the walls, before anything is read or written: the coupling
   /// refuses there a DEM domain that is not the fluid mesh's (coupling/locate/
   /// domain_check.h).
@@ -137,7 +148,8 @@ private:
   std::vector<unsigned long> inserted;
   unsigned long lost = 0;
   double skin = 0, reach = 0;
-  bool need_rebuild = true, rebalance_due = false;
+  bool need_rebuild = true, rebalance_due = false, balance_by_work = false;
+  unsigned long n_work_rebalances = 0;
   unsigned long n_rebuilds = 0;
   double contacts = 0;
   unsigned long n_wall_contacts = 0;

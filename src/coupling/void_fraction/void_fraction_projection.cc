@@ -1,5 +1,6 @@
 #include <eunoe/coupling/void_fraction/void_fraction_projection.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -75,7 +76,10 @@ void VoidFractionProjection::setup(const DoFHandler<3> &eps_dof,
   matrix_.compress(VectorOperation::add);
   lumped_mass_.compress(VectorOperation::add);
   smoothing_ratio_ = L2 / (table.min_cell_size() * table.min_cell_size());
-  use_ssor_ = smoothing_ratio_ <= ssor_max_smoothing_ratio;
+  // SSOR on one rank only: Ifpack's SSOR across ranks cost twice as much per iteration
+  // and was no faster than AMG on 2 ranks (issue 19, void_fraction_projection.h).
+  use_ssor_ = smoothing_ratio_ <= ssor_max_smoothing_ratio &&
+              Utilities::MPI::n_mpi_processes(comm) == 1;
   if (use_ssor_)
     ssor_.initialize(matrix_);
   else

@@ -45,7 +45,8 @@ double SlabDecomposition::imbalance(unsigned int n_owned) const
   return static_cast<double>(mx) * size / sum - 1.0;
 }
 
-void SlabDecomposition::rebalance(const ParticleStorage &p)
+void SlabDecomposition::rebalance(const ParticleStorage &p,
+                                  const std::vector<double> *weight)
 {
   if (size == 1)
     return;
@@ -60,23 +61,24 @@ void SlabDecomposition::rebalance(const ParticleStorage &p)
   if (!(hi > lo))
     return;
   const unsigned int nb = 4096;
-  std::vector<unsigned long> hist(nb, 0);
+  std::vector<double> hist(nb, 0.0);
   const double w = (hi - lo) / nb;
   for (unsigned int k = 0; k < p.n_owned; ++k)
-    ++hist[std::min<unsigned int>(nb - 1,
-                                  static_cast<unsigned int>((p.x[k][ax] - lo) / w))];
-  MPI_Allreduce(MPI_IN_PLACE, hist.data(), nb, MPI_UNSIGNED_LONG, MPI_SUM, comm);
-  unsigned long total = 0;
+    hist[std::min<unsigned int>(nb - 1,
+                                static_cast<unsigned int>((p.x[k][ax] - lo) / w))] +=
+        weight ? (*weight)[k] : 1.0;
+  MPI_Allreduce(MPI_IN_PLACE, hist.data(), nb, MPI_DOUBLE, MPI_SUM, comm);
+  double total = 0;
   for (auto h : hist)
     total += h;
   std::vector<double> c(size + 1);
   c[0] = -1e300;
   c[size] = 1e300;
-  unsigned long acc = 0;
+  double acc = 0;
   unsigned int b = 0;
   for (unsigned int r = 1; r < size; ++r)
   {
-    const double target = static_cast<double>(total) * r / size;
+    const double target = total * r / size;
     while (b < nb && acc + hist[b] < target)
       acc += hist[b++];
     c[r] = lo + w * (b + (b < nb && hist[b] > 0 ? (target - acc) / hist[b] : 0.0));

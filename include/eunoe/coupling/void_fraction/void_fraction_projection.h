@@ -61,15 +61,17 @@ public:
   double pcm(int c) const { return pcm_[c]; }
   /// Relative tolerance of the CG solve.
   static constexpr double tolerance = 1e-12;
-  /// The CG's preconditioner: SSOR while L^2 <= this times h_min^2 (h_min: the smallest
-  /// cell's cube root of volume), AMG beyond. M + L^2 K is then a mass matrix with a
-  /// Laplacian of at most 4 h^2 added, whose condition number stays small. Measured
-  /// (issue 19, B.2's bed, L^2 / h_min^2 = 0.49, the 21 solves of 5 fluid steps, quiet
-  /// machine): on 1 rank 174 SSOR iterations in 0.18-0.21 s against 332 AMG iterations
-  /// in 0.61-0.70 s; on 2 ranks 193 in 0.35 s against 334 in 0.33 s (Ifpack's SSOR costs
-  /// twice as much per iteration there). On the fluidized bed, 1 rank, at 3.95 and 4.06
-  /// the projection costs 0.018 s (SSOR) and 0.021 s (AMG) per step: about the
-  /// crossover. A smoothing length of many cells needs AMG's mesh independence.
+  /// The CG's preconditioner: on one rank SSOR while L^2 <= this times h_min^2 (h_min:
+  /// the smallest cell's cube root of volume), AMG beyond and on several ranks. M + L^2 K
+  /// is then a mass matrix with a Laplacian of at most 4 h^2 added, whose condition number
+  /// stays small. Measured (issue 19, B.2's bed, L^2 / h_min^2 = 0.49, the 21 solves of 5
+  /// fluid steps, quiet machine): on 1 rank 174 SSOR iterations in 0.18-0.21 s against 332
+  /// AMG iterations in 0.61-0.70 s; on 2 ranks 193 in 0.35 s against 334 in 0.33 s
+  /// (Ifpack's SSOR costs twice as much per iteration there), and on the fluidized bed the
+  /// 2-rank projection and forces took 0.025 and 0.126 s per step with SSOR. On the
+  /// fluidized bed, 1 rank, at 3.95 and 4.06 the projection costs 0.018 s (SSOR) and 0.021
+  /// s (AMG) per step: about the crossover. A smoothing length of many cells needs AMG's
+  /// mesh independence.
   static constexpr double ssor_max_smoothing_ratio = 4.0;
   /// L^2 / h_min^2 of this projection, and whether SSOR preconditions it.
   double smoothing_ratio() const { return smoothing_ratio_; }

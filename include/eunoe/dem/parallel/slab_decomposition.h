@@ -32,7 +32,9 @@ public:
   /// max over ranks of owned particles / mean - 1.
   double imbalance(unsigned int n_owned) const;
   /// Moves the cuts so that every rank owns about the same number of particles.
-  void rebalance(const ParticleStorage &p);
+  /// With @p weight (one per owned particle), the cuts split the summed weight instead
+  /// of the count.
+  void rebalance(const ParticleStorage &p, const std::vector<double> *weight = nullptr);
 
   /// Sends every owned particle (with its contact records) that is no longer in this
   /// rank's slab to its owner, and receives the ones that are. Drops ghosts.
