@@ -171,8 +171,9 @@ void CFDDEMSolver::setup()
   if (rank == 0)
     std::cout << "  void fraction: L2 projection with L^2 / h_min^2 = "
               << std::setprecision(3) << void_fraction.smoothing_ratio()
-              << ", CG preconditioned by " << (void_fraction.uses_ssor() ? "SSOR" : "AMG")
-              << std::setprecision(6) << std::endl;
+              << ", CG preconditioned by "
+              << (void_fraction.uses_jacobi() ? "Jacobi" : "AMG") << std::setprecision(6)
+              << std::endl;
   solution.reinit(fluid->dof_handler().locally_owned_dofs(), comm);
   eps_all.reinit(fluid->void_fraction_dof_handler().locally_owned_dofs(), comm);
   exchange.reinit(table, rho_f, comm);
@@ -206,9 +207,6 @@ void CFDDEMSolver::setup()
     floor_height = low;
     up_along_axis = std::abs(up[0]) > 1 - 1e-9 ? (up[0] > 0 ? 1 : -1) : 0;
   }
-  fluid->set_point_term_assembler(
-      [this](const auto &u, const auto &constraints, auto &rhs, auto *matrix)
-      { exchange.assemble(u, constraints, rhs, matrix); });
 
   dem = std::make_unique<dem::DEMSolver>(comm);
   dem->set_parameters(dem_prm);
@@ -400,6 +398,9 @@ void CFDDEMSolver::evaluate_and_send()
     exchange.add(p.fluid_cell[k], &shape_N[8 * k], semi ? beta[k] : 0.0, g);
   }
   exchange.communicate();
+  // The point terms, assembled by the fluid with each cell (B_K, G_K).
+  exchange.point_terms(exchange_cells, exchange_matrices, exchange_forces);
+  fluid->set_cell_point_terms(exchange_cells, exchange_matrices, exchange_forces);
   // The same exchange as cell averages in the SUPG/PSPG strong residual (doc/coupling.md).
   exchange.cell_averages(exchange_cells, exchange_values);
   fluid->set_strong_residual_exchange(exchange_cells, exchange_values);
@@ -790,6 +791,8 @@ BedState CFDDEMSolver::bed_state() const
   // Python twin's bed_height(method = "mean")).
   b.height = 2 * (mean_height - b.bottom);
   b.solid_volume = sums[2];
+  b.contacts_per_particle = dem->contact_count() / sums[3];
+  b.wall_contacts_per_particle = static_cast<double>(dem->wall_contact_count()) / sums[3];
   const double g = gravity.norm();
   // Eq. 6.35 with each particle's mass: sum (m_p - rho_f V_p) g / A.
   b.analytic_drop = (sums[1] - rho_f * sums[2]) * g / area;

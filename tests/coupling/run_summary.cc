@@ -49,6 +49,10 @@ int main()
     bed.solid_volume = V;
     // every other fit fails (NaN): the mean must skip it
     bed.slope.voidage = k % 2 ? eps_slope : std::nan("");
+    // collision statistics: a coordination number that falls linearly, 1 wall contact
+    // in 10 particles; the window's mean is the value at its middle, 1.75 s
+    bed.contacts_per_particle = 4.0 - t;
+    bed.wall_contacts_per_particle = 0.1;
     summary.add(t, bed);
   }
   const RunSummary::Window w = summary.last_quarter();
@@ -72,6 +76,9 @@ int main()
   ok &= check("voidage from the height", w.voidage_height, eps_h, 1e-6);
   ok &=
       check("pressure-slope voidage (finite fits only)", w.voidage_slope, eps_slope, 1e-14);
+  ok &= check("contacts per particle (mean of a linear trend)", w.contacts_per_particle,
+              4.0 - 1.75, 1e-12);
+  ok &= check("wall contacts per particle", w.wall_contacts_per_particle, 0.1, 1e-15);
   summary.print(std::cout, {"output/case.pvd"});
   RunSummary empty(A);
   ok &= check("no rows: an empty window", empty.last_quarter().rows, 0, 0);

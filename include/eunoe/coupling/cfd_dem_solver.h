@@ -97,6 +97,9 @@ struct BedState
   double height = 0;        ///< H = 2 (<h_p> - bottom) (m)
   double solid_volume = 0;  ///< the particles' volume sum V_p (m^3)
   PressureSlopeFit slope;   ///< the voidage of Eq. 6.37 (Appendix C.2 fit)
+  /// Collision statistics of the last DEM step: touching particle pairs and particle-wall
+  /// contacts per particle (a coordination number and its wall share).
+  double contacts_per_particle = 0, wall_contacts_per_particle = 0;
 };
 
 /// A coupled run stopped by a run guard (non-finite fluid solution or particle force,
@@ -214,7 +217,7 @@ private:
 
   // The exchange's cell averages for the fluid's strong residual (one fluid step).
   std::vector<dealii::types::global_cell_index> exchange_cells;
-  std::vector<double> exchange_values;
+  std::vector<double> exchange_values, exchange_matrices, exchange_forces;
 
   /// The bed's bottom along -g (m): the highest active floating wall across -g below
   /// the particles' mean height, else the mesh's floor.

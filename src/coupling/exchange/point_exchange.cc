@@ -96,46 +96,41 @@ void PointExchange::communicate()
     outgoing_[r].swap(buffer);
 }
 
-void PointExchange::assemble(const VectorType &solution,
-                             const AffineConstraints<double> &cn, VectorType &rhs,
-                             TrilinosWrappers::SparseMatrix *matrix) const
+void PointExchange::assemble_rows(const VectorType &solution,
+                                  const AffineConstraints<double> &cn,
+                                  VectorType &rhs) const
 {
+  // The fluid's path for the point terms' residual (VANSAssembler::add_point_terms, then
+  // the cell's scatter through the constraints), kept here for the budget's check.
   std::vector<types::global_dof_index> dofs(32);
   Vector<double> R(32);
-  FullMatrix<double> K(32, 32);
   for (std::size_t k = 0; k < cells_.size(); ++k)
   {
     const int c = cells_[k];
     const double *B = &B_[64 * k], *G = &G_[24 * k];
-    double u[3][8];
     for (unsigned int d = 0; d < 4; ++d)
       for (unsigned int v = 0; v < 8; ++v)
-      {
         dofs[8 * d + v] = table_->system_dof(c, d, v);
-        if (d < 3)
-          u[d][v] = solution[dofs[8 * d + v]];
-      }
     R = 0;
-    for (unsigned int i = 0; i < 8; ++i)
-      for (unsigned int d = 0; d < 3; ++d)
+    for (unsigned int d = 0; d < 3; ++d)
+      for (unsigned int i = 0; i < 8; ++i)
       {
         double Bu = 0;
         for (unsigned int j = 0; j < 8; ++j)
-          Bu += B[8 * i + j] * u[d][j];
+          Bu += B[8 * i + j] * solution[dofs[8 * d + j]];
         R(8 * d + i) = -(Bu - G[3 * i + d]) * inverse_density_;
       }
-    if (matrix)
-    {
-      K = 0;
-      for (unsigned int d = 0; d < 3; ++d)
-        for (unsigned int i = 0; i < 8; ++i)
-          for (unsigned int j = 0; j < 8; ++j)
-            K(8 * d + i, 8 * d + j) = B[8 * i + j] * inverse_density_;
-      cn.distribute_local_to_global(K, R, dofs, *matrix, rhs);
-    }
-    else
-      cn.distribute_local_to_global(R, dofs, rhs);
+    cn.distribute_local_to_global(R, dofs, rhs);
   }
+}
+
+void PointExchange::point_terms(std::vector<types::global_cell_index> &cells,
+                                std::vector<double> &matrices,
+                                std::vector<double> &forces) const
+{
+  cells.assign(cells_.begin(), cells_.end());
+  matrices = B_;
+  forces = G_;
 }
 
 void PointExchange::cell_averages(std::vector<types::global_cell_index> &cells,
@@ -188,7 +183,7 @@ PointExchange::force_through_constraints(const VectorType &solution,
 {
   // Received: the fluid's own path, deal.II's distribute_local_to_global into rows.
   VectorType rows(owned, comm_);
-  assemble(solution, cn, rows, nullptr);
+  assemble_rows(solution, cn, rows);
   rows.compress(VectorOperation::add);
   Tensor<1, 3> received, constrained;
   for (const auto i : owned)

@@ -13,8 +13,8 @@ void RunSummary::add(double time, const BedState &bed)
   const double eps_h = bed.height > 0 && area > 0
                            ? 1.0 - bed.solid_volume / (area * bed.height)
                            : std::numeric_limits<double>::quiet_NaN();
-  rows.push_back(
-      {time, bed.pressure_drop, bed.analytic_drop, bed.height, bed.slope.voidage, eps_h});
+  rows.push_back({time, bed.pressure_drop, bed.analytic_drop, bed.height, bed.slope.voidage,
+                  eps_h, bed.contacts_per_particle, bed.wall_contacts_per_particle});
 }
 
 RunSummary::Window RunSummary::last_quarter() const
@@ -27,7 +27,7 @@ RunSummary::Window RunSummary::last_quarter() const
   const double first = rows.front().time - step;
   w.end = rows.back().time;
   w.start = first + 0.75 * (w.end - first);
-  double s[6] = {0, 0, 0, 0, 0, 0}, ss[2] = {0, 0};
+  double s[7] = {0, 0, 0, 0, 0, 0, 0}, ss[2] = {0, 0};
   unsigned int n_slope = 0;
   for (const Row &r : rows)
   {
@@ -40,6 +40,8 @@ RunSummary::Window RunSummary::last_quarter() const
     s[2] += r.height;
     ss[1] += r.height * r.height;
     s[4] += r.voidage_height;
+    s[5] += r.contacts;
+    s[6] += r.wall_contacts;
     if (std::isfinite(r.voidage_slope))
     {
       s[3] += r.voidage_slope;
@@ -56,6 +58,8 @@ RunSummary::Window RunSummary::last_quarter() const
   w.height_std = stdev(s[2], ss[1]);
   w.voidage_slope = n_slope ? s[3] / n_slope : std::numeric_limits<double>::quiet_NaN();
   w.voidage_height = s[4] / n;
+  w.contacts_per_particle = s[5] / n;
+  w.wall_contacts_per_particle = s[6] / n;
   return w;
 }
 
@@ -80,7 +84,10 @@ void RunSummary::print(std::ostream &out, const std::vector<std::string> &output
       << " m (std " << std::setprecision(2) << w.height_std << "; 2 (<h_p> - bottom))\n"
       << "  bed voidage                        " << std::setprecision(4) << w.voidage_slope
       << " (pressure slope, Eq. 6.37), " << w.voidage_height
-      << " (1 - V_particles / (A H))\n";
+      << " (1 - V_particles / (A H))\n"
+      << "  contacts per particle              " << std::setprecision(4)
+      << w.contacts_per_particle << " particle-particle, " << w.wall_contacts_per_particle
+      << " particle-wall (the last DEM step of each fluid step)\n";
   if (!outputs.empty())
   {
     out << "  output:";

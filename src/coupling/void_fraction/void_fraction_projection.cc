@@ -76,12 +76,10 @@ void VoidFractionProjection::setup(const DoFHandler<3> &eps_dof,
   matrix_.compress(VectorOperation::add);
   lumped_mass_.compress(VectorOperation::add);
   smoothing_ratio_ = L2 / (table.min_cell_size() * table.min_cell_size());
-  // SSOR on one rank only: Ifpack's SSOR across ranks cost twice as much per iteration
-  // and was no faster than AMG on 2 ranks (issue 19, void_fraction_projection.h).
-  use_ssor_ = smoothing_ratio_ <= ssor_max_smoothing_ratio &&
-              Utilities::MPI::n_mpi_processes(comm) == 1;
-  if (use_ssor_)
-    ssor_.initialize(matrix_);
+  // Jacobi on any number of ranks while the smoothing is short (the header's numbers).
+  use_jacobi_ = smoothing_ratio_ <= jacobi_max_smoothing_ratio;
+  if (use_jacobi_)
+    jacobi_.initialize(matrix_);
   else
   {
     TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
@@ -132,8 +130,8 @@ unsigned int VoidFractionProjection::solve(VectorType &x, const VectorType &b) c
 {
   SolverControl control(1000, tolerance * b.l2_norm());
   SolverCG<VectorType> cg(control);
-  if (use_ssor_)
-    cg.solve(matrix_, x, b, ssor_);
+  if (use_jacobi_)
+    cg.solve(matrix_, x, b, jacobi_);
   else
     cg.solve(matrix_, x, b, amg_);
   return control.last_step();

@@ -515,6 +515,32 @@ void FluidDynamicsVANS<dim>::set_particle_fluid_force(const VectorType &force,
 }
 
 template <int dim>
+void FluidDynamicsVANS<dim>::set_cell_point_terms(
+    const std::vector<types::global_cell_index> &cells, const std::vector<double> &matrices,
+    const std::vector<double> &forces)
+{
+  const unsigned int n = eps_fe_->n_dofs_per_cell();
+  AssertThrow(matrices.size() == cells.size() * n * n &&
+                  forces.size() == cells.size() * n * dim,
+              ExcMessage("set_cell_point_terms: n x n and n x dim values per cell"));
+  const auto &owned = assembler_.owned_cells();
+  if (owned_cell_position_.empty())
+    for (unsigned int c = 0; c < owned.size(); ++c)
+      owned_cell_position_[owned[c]] = c;
+  point_slot_.assign(owned.size(), -1);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    const auto it = owned_cell_position_.find(cells[k]);
+    AssertThrow(it != owned_cell_position_.end(),
+                ExcMessage("set_cell_point_terms: a cell that is not owned here"));
+    point_slot_[it->second] = static_cast<int>(k);
+  }
+  point_matrix_ = matrices;
+  point_force_ = forces;
+  matrix_valid_ = false; // a kept Jacobian holds the old B_K
+}
+
+template <int dim>
 void FluidDynamicsVANS<dim>::set_strong_residual_exchange(
     const std::vector<types::global_cell_index> &cells, const std::vector<double> &values)
 {
@@ -558,6 +584,12 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
     source_->set_time(time_);
   in.source = source_.get();
   in.cell_exchange = cell_exchange_.empty() ? nullptr : cell_exchange_.data();
+  if (!point_slot_.empty())
+  {
+    in.point_slot = point_slot_.data();
+    in.point_matrix = point_matrix_.data();
+    in.point_force = point_force_.data();
+  }
   // With the CFD-DEM exchange, tau and gamma are taken at u_n: the Jacobian holds them
   // frozen, and at the iterate (gamma = nu + h |u| is 1000 nu in the bed) the neglected
   // derivative cost a 10-20x Newton step; at u_n the Jacobian is exact
@@ -582,9 +614,6 @@ void FluidDynamicsVANS<dim>::assemble(const bool assemble_matrix)
   system_rhs_ = 0;
   assembler_.assemble(in, system_rhs_, assemble_matrix ? &system_matrix_ : nullptr,
                       schur ? &schur_matrix_ : nullptr, &schur_constraints_);
-  if (point_terms_)
-    point_terms_(present_solution_, zero_constraints_, system_rhs_,
-                 assemble_matrix ? &system_matrix_ : nullptr);
   if (assemble_matrix)
     system_matrix_.compress(VectorOperation::add);
   if (schur)

@@ -568,6 +568,36 @@ void VANSAssembler<dim>::cell_kernel(const unsigned int cell, const Input &in,
 }
 
 template <int dim>
+void VANSAssembler<dim>::add_point_terms(const int slot, const Input &in, const bool matrix)
+{
+  // The particles' point terms (thesis Eq. 2.26a's F_pf as sum_p beta_p (u - v_p) delta,
+  // doc/coupling.md "The exchange"): in the cell's scratch, so that the fast path scatters
+  // them with the cell in one pass (issue 19; they were a second, AffineConstraints
+  // pass of 32 x 32 per cell with particles).
+  const unsigned int n = n_, nd = nd_;
+  const double r = in.inverse_density;
+  const double *B = in.point_matrix + static_cast<std::size_t>(slot) * n * n;
+  const double *G = in.point_force + static_cast<std::size_t>(slot) * n * dim;
+  for (unsigned int d = 0; d < dim; ++d)
+  {
+    const double *u = &node_solution_[d * n];
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      double Bu = 0;
+      for (unsigned int j = 0; j < n; ++j)
+        Bu += B[i * n + j] * u[j];
+      cell_residual_[d * n + i] -= (Bu - G[i * dim + d]) * r;
+      if (matrix)
+      {
+        double *row = &cell_jacobian_[(d * n + i) * nd + d * n];
+        for (unsigned int j = 0; j < n; ++j)
+          row[j] += B[i * n + j] * r;
+      }
+    }
+  }
+}
+
+template <int dim>
 void VANSAssembler<dim>::scatter_slow(const unsigned int cell, const bool matrix,
                                       VectorType &residual,
                                       TrilinosWrappers::SparseMatrix *A)
@@ -607,6 +637,9 @@ void VANSAssembler<dim>::assemble(const Input &in, VectorType &residual,
   {
     cell_kernel(c, in, matrix, with_schur);
     const int fast = fast_index_[c];
+    const int slot = in.point_slot ? in.point_slot[c] : -1;
+    if (slot >= 0)
+      add_point_terms(slot, in, matrix);
     if (fast >= 0)
     {
       const int *rp = &rhs_pos_[c * nd];

@@ -42,9 +42,11 @@ public:
   /// Sends the particles to their cells' owners and builds B_K, G_K. Collective.
   void communicate();
 
-  /// The fluid's point-term assembler (FluidDynamicsVANS::set_point_term_assembler).
-  void assemble(const VectorType &solution, const dealii::AffineConstraints<double> &c,
-                VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix) const;
+  /// The point terms of the owned cells with particles, for
+  /// FluidDynamicsVANS::set_cell_point_terms: @p cells the global active cell indices,
+  /// @p matrices B_K (64 per cell), @p forces G_K (8 x 3 per cell, vertex-major).
+  void point_terms(std::vector<dealii::types::global_cell_index> &cells,
+                   std::vector<double> &matrices, std::vector<double> &forces) const;
   /// The point terms of each owned cell with particles as cell averages, for the fluid's
   /// strong residual (FluidDynamicsVANS::set_strong_residual_exchange): @p cells the
   /// global active cell indices, @p values per cell beta_K = sum_p beta_p / |K| and
@@ -67,6 +69,9 @@ public:
                             const dealii::IndexSet &owned) const;
 
 private:
+  /// Minus the point terms' residual into @p rhs through @p c, as the fluid assembles it.
+  void assemble_rows(const VectorType &solution, const dealii::AffineConstraints<double> &c,
+                     VectorType &rhs) const;
   static constexpr unsigned int record_size = 1 + 8 + 1 + 3;
   MPI_Comm comm_ = MPI_COMM_WORLD;
   unsigned int rank_ = 0;

@@ -33,6 +33,8 @@ public:
     double height_mean = 0, height_std = 0; ///< m
     double voidage_slope = 0;  ///< Eq. 6.37, mean of the finite fits (NaN: none)
     double voidage_height = 0; ///< 1 - sum V_p / (A H), mean
+    /// Touching pairs and wall contacts per particle at the end of each fluid step, mean.
+    double contacts_per_particle = 0, wall_contacts_per_particle = 0;
   };
   /// The rows with time >= start + 3/4 (end - start) of the rows added (rows == 0: none).
   Window last_quarter() const;
@@ -44,7 +46,7 @@ private:
   double area;
   struct Row
   {
-    double time, dp, weight, height, voidage_slope, voidage_height;
+    double time, dp, weight, height, voidage_slope, voidage_height, contacts, wall_contacts;
   };
   std::vector<Row> rows;
 };

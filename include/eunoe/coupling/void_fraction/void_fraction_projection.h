@@ -61,21 +61,20 @@ public:
   double pcm(int c) const { return pcm_[c]; }
   /// Relative tolerance of the CG solve.
   static constexpr double tolerance = 1e-12;
-  /// The CG's preconditioner: on one rank SSOR while L^2 <= this times h_min^2 (h_min:
-  /// the smallest cell's cube root of volume), AMG beyond and on several ranks. M + L^2 K
-  /// is then a mass matrix with a Laplacian of at most 4 h^2 added, whose condition number
-  /// stays small. Measured (issue 19, B.2's bed, L^2 / h_min^2 = 0.49, the 21 solves of 5
-  /// fluid steps, quiet machine): on 1 rank 174 SSOR iterations in 0.18-0.21 s against 332
-  /// AMG iterations in 0.61-0.70 s; on 2 ranks 193 in 0.35 s against 334 in 0.33 s
-  /// (Ifpack's SSOR costs twice as much per iteration there), and on the fluidized bed the
-  /// 2-rank projection and forces took 0.025 and 0.126 s per step with SSOR. On the
-  /// fluidized bed, 1 rank, at 3.95 and 4.06 the projection costs 0.018 s (SSOR) and 0.021
-  /// s (AMG) per step: about the crossover. A smoothing length of many cells needs AMG's
-  /// mesh independence.
-  static constexpr double ssor_max_smoothing_ratio = 4.0;
-  /// L^2 / h_min^2 of this projection, and whether SSOR preconditions it.
+  /// The CG's preconditioner: Jacobi while L^2 <= this times h_min^2 (h_min: the
+  /// smallest cell's cube root of volume), AMG beyond. M + L^2 K is then a mass matrix
+  /// with a Laplacian of at most 4 h^2 added, whose condition number stays small, and a
+  /// CG iteration is one matrix-vector product. Measured (issue 19, the fluidized bed of
+  /// benchmarks/cfd-dem-lsfb, L^2 / h_min^2 = 0.49, 25 fluid steps, 75 filter solves): on
+  /// 2 ranks AMG took 16.9 iterations per solve at 1.24 ms each (1.57 s), Jacobi 22.4 at
+  /// 0.19 ms (0.32 s); the projection and the forces fell from 0.016 and 0.106 s to 0.005
+  /// and 0.048 s per step. On 1 rank Jacobi also beat SSOR (0.0071 against 0.0092 s per
+  /// projection, 0.070 against 0.092 s for the forces), which had beaten AMG 3.3x. A
+  /// smoothing length of many cells needs AMG's mesh independence.
+  static constexpr double jacobi_max_smoothing_ratio = 4.0;
+  /// L^2 / h_min^2 of this projection, and whether Jacobi (not AMG) preconditions it.
   double smoothing_ratio() const { return smoothing_ratio_; }
-  bool uses_ssor() const { return use_ssor_; }
+  bool uses_jacobi() const { return use_jacobi_; }
 
   /// The void fraction's filter applied to the pressure gradient (doc/coupling.md,
   /// "The pressure force"): G_h, the smoothed L2 projection of the dynamic pressure
@@ -100,9 +99,9 @@ private:
   dealii::AffineConstraints<double> constraints_;
   dealii::TrilinosWrappers::SparseMatrix matrix_;
   dealii::TrilinosWrappers::PreconditionAMG amg_;
-  dealii::TrilinosWrappers::PreconditionSSOR ssor_;
+  dealii::TrilinosWrappers::PreconditionJacobi jacobi_;
   double smoothing_ratio_ = 0;
-  bool use_ssor_ = false;
+  bool use_jacobi_ = false;
   /// CG on this matrix from the warm start @p x to tolerance x |b|; the iterations.
   unsigned int solve(VectorType &x, const VectorType &b) const;
   VectorType rhs_, lumped_mass_;

@@ -101,14 +101,17 @@ public:
   void set_void_fraction(const VectorType &eps, bool initial = false);
   /// F_pf / V = beta u - force (per unit volume, dynamic units); beta may be null (0).
   void set_particle_fluid_force(const VectorType &force, const VectorType *beta);
-  /// The CFD-DEM coupling's particle point terms (doc/coupling.md): called by every
-  /// assembly after the cells, with the ghosted Newton iterate; it adds minus its
-  /// residual into @p rhs and, when @p matrix is non-null, its Jacobian, through
-  /// @p constraints. Empty (the default): none.
-  using PointTermAssembler = std::function<void(
-      const VectorType &solution, const dealii::AffineConstraints<double> &constraints,
-      VectorType &rhs, dealii::TrilinosWrappers::SparseMatrix *matrix)>;
-  void set_point_term_assembler(PointTermAssembler f) { point_terms_ = std::move(f); }
+  /// The CFD-DEM coupling's particle point terms (doc/coupling.md): for each locally
+  /// owned cell with particles, @p cells its global active cell index, @p matrices
+  /// (n x n per cell, n the scalar shape functions, in their FE order) B_K,ij =
+  /// sum_p beta_p N_i N_j and @p forces (n x dim, shape-major) G_K,id = sum_p N_i g_p,d.
+  /// Every assembly adds minus the residual (B_K u_d - G_K,d) / rho_f into each velocity
+  /// component's rows of the cell and, for the Jacobian, B_K / rho_f, inside the cell's
+  /// own scatter (one pass over the matrix, issue 19). Kept until the next call; cells
+  /// not listed: none.
+  void set_cell_point_terms(const std::vector<dealii::types::global_cell_index> &cells,
+                            const std::vector<double> &matrices,
+                            const std::vector<double> &forces);
   /// The particle-fluid force density of the output (the coupling): output_results()
   /// calls it and writes, as the cell-wise constant vector field
   /// `particle_fluid_force_density`, the value it returns for each cell, indexed by
@@ -239,8 +242,11 @@ private:
   PreconditionerReuse preconditioner_reuse_; // across Jacobians (solve_linear)
   ForcingTerm forcing_term_;                 // the GMRES tolerance inside Newton
   bool have_force_ = false, have_beta_ = false;
-  CellVectorField force_density_;     // the coupling's, see set_particle_force_density()
-  PointTermAssembler point_terms_;    // the coupling's, see set_point_term_assembler()
+  CellVectorField force_density_; // the coupling's, see set_particle_force_density()
+  // The coupling's point terms (set_cell_point_terms): [owned cell] slot or -1, and per
+  // slot B_K (n x n) and G_K (n x dim).
+  std::vector<int> point_slot_;
+  std::vector<double> point_matrix_, point_force_;
   std::vector<double> cell_exchange_; // [owned cell][dim + 1], set_strong_residual_exchange
   std::unordered_map<dealii::types::global_cell_index, unsigned int> owned_cell_position_;
 

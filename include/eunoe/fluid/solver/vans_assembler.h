@@ -51,6 +51,12 @@ public:
     /// SUPG/PSPG holds (beta_K u - g_K) / rho_f. Only the strong residual sees them (the
     /// Galerkin part of the exchange is the point terms themselves); null: none.
     const double *cell_exchange = nullptr;
+    /// The CFD-DEM point terms (FluidDynamicsVANS::set_cell_point_terms): per owned cell
+    /// (reinit's order) a slot or -1, per slot B_K [i][j] and G_K [i][d] (scalar shape
+    /// functions in their FE order); the cell's residual gets -(B_K u_d - G_K,d) / rho_f
+    /// in component d and its Jacobian B_K / rho_f. Null: none.
+    const int *point_slot = nullptr;
+    const double *point_matrix = nullptr, *point_force = nullptr;
     /// The velocity of tau and gamma (the Jacobian holds them frozen); null: the iterate.
     /// The Jacobian test (tests/fluid/test_jacobian.cc) fixes it to compare the Jacobian
     /// with finite differences of the residual.
@@ -94,6 +100,9 @@ private:
   void cell_kernel(unsigned int cell, const Input &in, bool matrix, bool schur);
   void scatter_slow(unsigned int cell, bool matrix, VectorType &residual,
                     dealii::TrilinosWrappers::SparseMatrix *A);
+  /// Adds the point terms of @p slot to the cell's local Jacobian (if @p matrix) and
+  /// residual (cell_kernel's scratch, after it).
+  void add_point_terms(int slot, const Input &in, bool matrix);
 
   const dealii::AffineConstraints<double> *constraints_ = nullptr;
   unsigned int n_ = 0, nq_ = 0, nd_ = 0, n_cells_ = 0;
