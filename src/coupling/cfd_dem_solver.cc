@@ -399,8 +399,9 @@ void CFDDEMSolver::evaluate_and_send()
   }
   exchange.communicate();
   // The point terms, assembled by the fluid with each cell (B_K, G_K).
-  exchange.point_terms(exchange_cells, exchange_matrices, exchange_forces);
-  fluid->set_cell_point_terms(exchange_cells, exchange_matrices, exchange_forces);
+  exchange.point_cells(exchange_cells);
+  fluid->set_cell_point_terms(exchange_cells, exchange.point_matrices(),
+                              exchange.point_forces());
   // The same exchange as cell averages in the SUPG/PSPG strong residual (doc/coupling.md).
   exchange.cell_averages(exchange_cells, exchange_values);
   fluid->set_strong_residual_exchange(exchange_cells, exchange_values);

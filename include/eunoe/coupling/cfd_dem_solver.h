@@ -217,7 +217,7 @@ private:
 
   // The exchange's cell averages for the fluid's strong residual (one fluid step).
   std::vector<dealii::types::global_cell_index> exchange_cells;
-  std::vector<double> exchange_values, exchange_matrices, exchange_forces;
+  std::vector<double> exchange_values;
 
   /// The bed's bottom along -g (m): the highest active floating wall across -g below
   /// the particles' mean height, else the mesh's floor.

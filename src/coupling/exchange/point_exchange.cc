@@ -124,13 +124,9 @@ void PointExchange::assemble_rows(const VectorType &solution,
   }
 }
 
-void PointExchange::point_terms(std::vector<types::global_cell_index> &cells,
-                                std::vector<double> &matrices,
-                                std::vector<double> &forces) const
+void PointExchange::point_cells(std::vector<types::global_cell_index> &cells) const
 {
   cells.assign(cells_.begin(), cells_.end());
-  matrices = B_;
-  forces = G_;
 }
 
 void PointExchange::cell_averages(std::vector<types::global_cell_index> &cells,

@@ -43,10 +43,12 @@ public:
   void communicate();
 
   /// The point terms of the owned cells with particles, for
-  /// FluidDynamicsVANS::set_cell_point_terms: @p cells the global active cell indices,
-  /// @p matrices B_K (64 per cell), @p forces G_K (8 x 3 per cell, vertex-major).
-  void point_terms(std::vector<dealii::types::global_cell_index> &cells,
-                   std::vector<double> &matrices, std::vector<double> &forces) const;
+  /// FluidDynamicsVANS::set_cell_point_terms: @p cells the global active cell indices;
+  /// point_matrices() B_K (64 per cell) and point_forces() G_K (8 x 3 per cell,
+  /// vertex-major), in the same order, valid until the next clear().
+  void point_cells(std::vector<dealii::types::global_cell_index> &cells) const;
+  const std::vector<double> &point_matrices() const { return B_; }
+  const std::vector<double> &point_forces() const { return G_; }
   /// The point terms of each owned cell with particles as cell averages, for the fluid's
   /// strong residual (FluidDynamicsVANS::set_strong_residual_exchange): @p cells the
   /// global active cell indices, @p values per cell beta_K = sum_p beta_p / |K| and
