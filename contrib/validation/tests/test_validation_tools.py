@@ -241,3 +241,114 @@ def test_start_check_compares_each_packed_run_with_its_spread_twin():
     assert campaign.start_check(rows)[0]["verdict"] == "pass"
     rows[1]["eps"] = 0.6395
     assert campaign.start_check(rows)[0]["verdict"] == "fail"
+
+
+@pytest.mark.parametrize("law", ["rong", "difelice"])
+def test_slip_deficit_drag_balance_agrees_with_eunoe_bed_expansion(law):
+    """slip_deficit.py's drag balance (Python) against eunoe-bed-expansion's (C++), the
+    committed predictions.csv, at every velocity of the campaign; and the per-particle
+    drag of a particle at rest in a uniform bed at slip U / eps is the balance's drag."""
+    import slip_deficit as sd
+    with open(ROOT / "doc/validation/predictions.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) >= 5
+    for r in rows:
+        p, U = campaign.PARTICLES[r["particle"]], float(r["U_m_s"])
+        assert sd.drag_balance(law, U, p) == pytest.approx(float(r[f"eps_{law}"]), abs=2e-5)
+        eps = float(r[f"eps_{law}"])
+        rel = np.array([[U / eps, 0.0, 0.0]])
+        d = np.array([p.diameter])
+        assert sd.drag_x(law, np.array([eps]), rel, d)[0] == pytest.approx(
+            sd.balance_drag(law, eps, U, p.diameter), rel=1e-12)
+
+
+def _bed_frame(eps_of_y, flux_of_y, points, v_x=0.0, law="rong"):
+    """A box bed, 0 < x < 0.2 m, |y|, |z| < 0.04 m: the fluid with void fraction and
+    superficial flux given as functions of y, and particles at @p points moving axially
+    at v_x, each with the drag of @p law at its state and no pressure force."""
+    import pyvista as pv
+    import slip_deficit as sd
+    grid = pv.ImageData(dimensions=(21, 9, 9), spacing=(0.01, 0.01, 0.01),
+                        origin=(0.0, -0.04, -0.04)).cast_to_unstructured_grid()
+    y = np.asarray(grid.points)[:, 1]
+    eps = eps_of_y(y)
+    vel = np.zeros((grid.n_points, 3))
+    vel[:, 0] = flux_of_y(y) / eps
+    grid.point_data["void_fraction"] = eps
+    grid.point_data["velocity"] = vel
+    n = len(points)
+    d = np.full(n, campaign.ALUMINA.diameter)
+    parts = pv.PolyData(points)
+    pv_vel = np.zeros((n, 3))
+    pv_vel[:, 0] = v_x
+    parts.point_data["velocity"] = pv_vel
+    parts.point_data["diameter"] = d
+    e_p, u_p = eps_of_y(points[:, 1]), flux_of_y(points[:, 1]) / eps_of_y(points[:, 1])
+    rel = np.zeros((n, 3))
+    rel[:, 0] = u_p - v_x
+    force = np.zeros((n, 3))
+    force[:, 0] = sd.drag_x(law, e_p, rel, d)
+    parts.point_data["drag_force"] = force
+    parts.point_data["pressure_force"] = np.zeros((n, 3))
+    return grid, parts
+
+
+def test_slip_deficit_of_a_uniform_bed_is_none():
+    """Uniform void fraction and flux, particles at rest: they see the superficial
+    velocity, the sampled drag is the frame's, and the balance at U_eff is that at U."""
+    import slip_deficit as sd
+    rng = np.random.default_rng(5)
+    pts = np.column_stack([rng.uniform(0.01, 0.19, 500), rng.uniform(-0.035, 0.035, 500),
+                           rng.uniform(-0.035, 0.035, 500)])
+    U = 0.122
+    grid, parts = _bed_frame(lambda y: np.full_like(y, 0.6), lambda y: np.full_like(y, U),
+                             pts)
+    r = sd.frame_slip(grid, parts, "rong", campaign.ALUMINA, 0.0, 0.2, radius=0.04)
+    assert r["U_eff"] == pytest.approx(U, rel=1e-9)
+    assert r["flux_volume"] == pytest.approx(U, rel=1e-9)
+    assert r["eps_p"] == pytest.approx(0.6)
+    assert r["drag_check"] == pytest.approx(1.0, rel=1e-9)
+    for name, _, _ in sd.BLOCKS:
+        assert r[f"block_{name}"] == pytest.approx(U, rel=1e-9)
+    w = (campaign.ALUMINA.density - campaign.RHO_F) * math.pi * \
+        campaign.ALUMINA.diameter**3 / 6 * campaign.G
+    assert r["drag_share"] == pytest.approx(
+        sd.balance_drag("rong", 0.6, U, campaign.ALUMINA.diameter) / w, rel=1e-9)
+
+
+def test_slip_deficit_when_the_flow_passes_the_loose_half():
+    """Two halves across y: dense (eps 0.5) with flux 0.08 m/s, loose (eps 0.7) with 0.16;
+    the volume mean flux is 0.12. Particles fill each half in proportion to its solid
+    fraction (0.5 : 0.3), so their mean flux is (0.5 x 0.08 + 0.3 x 0.16) / 0.8 = 0.11;
+    rising at 0.01 m/s takes eps v off the slip as well."""
+    import slip_deficit as sd
+    rng = np.random.default_rng(7)
+    n_dense, n_loose = 5000, 3000
+    y = np.concatenate([rng.uniform(-0.035, -0.015, n_dense),
+                        rng.uniform(0.015, 0.035, n_loose)])
+    pts = np.column_stack([rng.uniform(0.01, 0.19, y.size), y,
+                           rng.uniform(-0.035, 0.035, y.size)])
+
+    def eps_of(yy):
+        return np.where(yy < 0, 0.5, 0.7)
+
+    def flux_of(yy):
+        return np.where(yy < 0, 0.08, 0.16)
+
+    # Nodes at y = 0 take the loose side's values, so the row of cells below y = 0 has
+    # the flux 0.12 (its vertices' mean): the dense side's cells average 0.09, the loose
+    # side's 0.16, the bed's 0.125. With one ring (radius 1 m) the quadrant blocks split
+    # the halves: the particles' mean of their block's flux is (5 x 0.09 + 3 x 0.16) / 8.
+    grid, parts = _bed_frame(eps_of, flux_of, pts, v_x=0.01)
+    r = sd.frame_slip(grid, parts, "rong", campaign.ALUMINA, 0.0, 0.2, radius=1.0)
+    assert r["flux_volume"] == pytest.approx(0.125, rel=1e-9)
+    assert r["block_ring"] == pytest.approx(0.125, rel=1e-9)
+    assert r["block_quadrant_4_cells"] == pytest.approx((5 * 0.09 + 3 * 0.16) / 8,
+                                                        rel=1e-9)
+    assert r["flux_p"] == pytest.approx((0.5 * 0.08 + 0.3 * 0.16) / 0.8, rel=1e-9)
+    assert r["solids_p"] == pytest.approx(0.01 * (0.5 * 0.5 + 0.3 * 0.7) / 0.8, rel=1e-9)
+    assert r["U_eff"] == pytest.approx(r["flux_p"] - r["solids_p"])
+    assert r["drag_check"] == pytest.approx(1.0, rel=1e-9)
+    # Lower slip, lower drag: the balance at U_eff is denser than at the volume flux.
+    assert sd.drag_balance("rong", r["U_eff"], campaign.ALUMINA) < sd.drag_balance(
+        "rong", 0.12, campaign.ALUMINA) - 0.02
