@@ -9,7 +9,8 @@ other, on 1 rank each, and moves on when a run is done.
   each chunk continuing from the last checkpoint). After each chunk analyse_run.py
   (without the frames) applies the protocol. The run is done once its state is
   `averaged` (pseudo-steady, averaged long enough, drift small) or it reaches its file's
-  time end.
+  time end. A done run's frames are then analysed at once (analyse_run.py with the
+  frames, slip_deficit.py), before its folder can be lost.
 - A run that already has a time series (continued from an earlier lane) is analysed
   before its next chunk, and is done without one if the protocol says so.
 - A done run's folder $HOME/eunoe-runs/<run>/ gets `finished` and is skipped from then on.
@@ -80,6 +81,12 @@ def main(argv=None):
             say(f"{run}: at {simulated(run):.3f} s, state {state}")
             if state == "averaged" or simulated(run) >= time_end - 1e-9:
                 done.write_text(f"{state} at {simulated(run):.3f} s\n")
+                # The frames' analyses at once, while the folder is surely there (a
+                # session may find it gone): channelling, radial profiles, what carries
+                # the bed, mixing, and the slip the particles see.
+                for script in ("analyse_run.py", "slip_deficit.py"):
+                    code = call([str(HERE / script), run]).returncode
+                    say(f"{run}: {script} with the frames, exit {code}")
                 return True
             return False
 

@@ -177,7 +177,8 @@ def test_run_lane_reads_the_simulated_time_and_skips_finished_runs(tmp_path, mon
 
 def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monkeypatch):
     """A run with a time series is analysed first; when the protocol says `averaged`,
-    the lane marks it finished and starts no chunk of it (the next run follows)."""
+    the lane marks it finished, analyses its frames and starts no chunk of it (the next
+    run follows)."""
     import run_lane
     monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
     out = tmp_path / "alumina-U0.1570" / "output-alumina-U0.1570"
@@ -195,7 +196,10 @@ def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monke
 
     monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
     assert run_lane.main(["alumina-U0.1570"]) == 0
-    assert calls == [["analyse_run.py", "alumina-U0.1570", "--no-frames"]]
+    # Then the frames' analyses, at once, before the folder can be lost.
+    assert calls == [["analyse_run.py", "alumina-U0.1570", "--no-frames"],
+                     ["analyse_run.py", "alumina-U0.1570"],
+                     ["slip_deficit.py", "alumina-U0.1570"]]
     assert (tmp_path / "alumina-U0.1570" / "finished").read_text().startswith(
         "averaged at 7.000 s")
 
