@@ -356,3 +356,35 @@ def test_slip_deficit_when_the_flow_passes_the_loose_half():
     # Lower slip, lower drag: the balance at U_eff is denser than at the volume flux.
     assert sd.drag_balance("rong", r["U_eff"], campaign.ALUMINA) < sd.drag_balance(
         "rong", 0.12, campaign.ALUMINA) - 0.02
+
+
+@pytest.mark.parametrize("mode,length", [("pcm", None), ("pcm", 0.0), ("spm", 0.01)])
+def test_frozen_bed_file_is_the_runs_with_the_particles_frozen(mode, length):
+    """frozen_bed.py changes only what freezes the bed and picks the filter: gravity 0,
+    the density times 1e6, outputs every 10 steps, no checkpoint; every other line of the
+    run's file stays."""
+    import frozen_bed
+    run = campaign.RUNS_BY_NAME["alumina-U0.1220"]
+    source = ROOT / "examples" / run.folder / f"{run.name}.prm"
+    text = source.read_text()
+    new = frozen_bed.frozen_prm(text, source, run, mode, length, 1, 0.15)
+
+    def value(t, key):
+        m = re.search(r"^\s*set " + re.escape(key) + r"\s*=\s*(.*?)\s*$", t, re.M)
+        return m.group(1) if m else None
+
+    assert value(new, "g") == "0, 0, 0"
+    assert float(value(new, "density particles")) == pytest.approx(
+        frozen_bed.FREEZE * float(value(text, "density particles")))
+    assert float(value(new, "time end")) == 0.15
+    assert value(new, "output frequency") == "10"
+    assert value(new, "checkpoint") == "false"
+    assert value(new, "mode") == mode
+    assert float(value(new, "l2 smoothing length")) == (
+        float(value(text, "l2 smoothing length")) if length is None else length)
+    assert (value(new, "particle refinement factor") == "1") == (mode == "spm")
+    changed = {"g", "density particles", "time end", "output frequency", "checkpoint",
+               "mode", "l2 smoothing length", "particle refinement factor"}
+    keep = [l for l in text.splitlines()
+            if not any(re.match(r"\s*set " + re.escape(k) + r"\s*=", l) for k in changed)]
+    assert [l for l in new.splitlines() if l in keep] == keep
