@@ -132,6 +132,35 @@ def start_check(rows):
                        "difference": d, "difference_sem": se, "verdict": verdict})
     return checks
 
+# The thesis's RMSE (Eq. 6.38) of the bed voidage from experiment over its inlet
+# conditions (8 alumina, 7 alginate): its simulations and Richardson-Zaki (Chapter 6).
+THESIS_RMSE = {"alumina": {"simulation": 0.0156, "richardson_zaki": 0.0417},
+               "alginate": {"simulation": 0.0347, "richardson_zaki": 0.0618}}
+# Against what our voidages are compared (we have no experimental voidages as numbers):
+RMSE_REFERENCES = (("drag_balance", "eps_drag_balance"), ("rz_k", "eps_rz_k"),
+                   ("rz_k1", "eps_rz_k1"))
+
+
+def voidage_rmse(rows):
+    """Eq. 6.38 per particle over the averaged runs that stand for an inlet velocity:
+    Rong, lift, spread start (the thesis's standard set-up), against each of our
+    predictions (RMSE_REFERENCES), with the runs counted. Rows are summary rows
+    (dicts); a particle without such a run is left out."""
+    out = {}
+    for name in PARTICLES:
+        mine = [r for r in rows if r["particle"] == name and r["state"] == "averaged"
+                and r["drag"] == "rong" and r["lift"] == "on"
+                and RUNS_BY_NAME[r["run"]].start == "spread"]
+        if not mine:
+            continue
+        res = {"runs": len(mine), "velocities": sorted(float(r["U_m_s"]) for r in mine)}
+        for key, column in RMSE_REFERENCES:
+            res[key] = math.sqrt(sum((float(r["eps"]) - float(r[column])) ** 2
+                                     for r in mine) / len(mine))
+        out[name] = res
+    return out
+
+
 # Appendix B.1's packing per particle: the batch size of B.1's comment for alginate
 # (79,600), B.1's own 48,841 for alumina.
 PACKING_BATCH = {"alumina": 48841, "alginate": 79600}

@@ -78,6 +78,23 @@ def main():
             print(f"start check {c['packed']} - {c['spread']}: {c['difference']:+.4f} +- "
                   f"{c['difference_sem']:.4f} ({c['verdict']}, limit "
                   f"{campaign.START_CHECK_EPS})")
+    # Eq. 6.38 over the averaged runs, against our predictions (the thesis's numbers are
+    # against its experiments, which are not given as numbers).
+    rmse = campaign.voidage_rmse(rows)
+    with open(DOC / "rmse.csv", "w") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["particle", "runs", "velocities_m_s"]
+                   + [f"rmse_vs_{k}" for k, _ in campaign.RMSE_REFERENCES]
+                   + ["thesis_simulation_vs_experiment", "thesis_rz_vs_experiment"])
+        for name, r in rmse.items():
+            t = campaign.THESIS_RMSE[name]
+            w.writerow([name, r["runs"], " ".join(f"{u:g}" for u in r["velocities"])]
+                       + [f"{r[k]:.4f}" for k, _ in campaign.RMSE_REFERENCES]
+                       + [t["simulation"], t["richardson_zaki"]])
+            print(f"RMSE {name} over {r['runs']} run(s): drag balance "
+                  f"{r['drag_balance']:.4f}, RZ(k) {r['rz_k']:.4f}, RZ(k=1) "
+                  f"{r['rz_k1']:.4f} (thesis: simulation {t['simulation']}, RZ "
+                  f"{t['richardson_zaki']}, both against experiment)")
     # The table of doc/validation.md (printed; the document adds the discussion).
     print("| run | state | averaged (s) | dp (Pa) +- SEM | dp / weight | fluid carries "
           "| eps +- SEM | drift (1/s) | eps - drag balance | eps - RZ (k) | eps - RZ (k=1) "

@@ -388,3 +388,26 @@ def test_frozen_bed_file_is_the_runs_with_the_particles_frozen(mode, length):
     keep = [l for l in text.splitlines()
             if not any(re.match(r"\s*set " + re.escape(k) + r"\s*=", l) for k in changed)]
     assert [l for l in new.splitlines() if l in keep] == keep
+
+
+def test_voidage_rmse_takes_the_averaged_standard_runs_only():
+    """Eq. 6.38 per particle over the averaged Rong, lift, spread runs; a running run, a
+    no-lift run, another drag law and a packed start are left out."""
+    def row(run, eps, db, rz, rz1, state="averaged"):
+        r = campaign.RUNS_BY_NAME[run]
+        return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
+                "lift": "on" if r.lift else "off", "state": state, "eps": eps,
+                "eps_drag_balance": db, "eps_rz_k": rz, "eps_rz_k1": rz1}
+    rows = [row("alumina-U0.0849", 0.50, 0.52, 0.52, 0.49),
+            row("alumina-U0.1220", 0.55, 0.61, 0.60, 0.56),
+            row("alumina-U0.1570", 0.64, 0.69, 0.67, 0.63, state="running"),
+            row("alumina-U0.1570-nolift", 0.0, 0.69, 0.67, 0.63),
+            row("alumina-U0.1220-difelice", 0.0, 0.60, 0.60, 0.56),
+            row("alumina-U0.1570-packed", 0.0, 0.69, 0.67, 0.63)]
+    r = campaign.voidage_rmse(rows)
+    assert list(r) == ["alumina"]
+    assert r["alumina"]["runs"] == 2
+    assert r["alumina"]["velocities"] == [0.0849, 0.122]
+    assert r["alumina"]["drag_balance"] == pytest.approx(math.sqrt((0.02**2 + 0.06**2) / 2))
+    assert r["alumina"]["rz_k"] == pytest.approx(math.sqrt((0.02**2 + 0.05**2) / 2))
+    assert r["alumina"]["rz_k1"] == pytest.approx(math.sqrt((0.01**2 + 0.01**2) / 2))
