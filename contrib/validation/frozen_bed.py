@@ -23,8 +23,6 @@ doc/validation/frozen-bed/<label>/ (slip.csv, slip_summary.json).
 """
 
 import argparse
-import csv
-import json
 import os
 import re
 import subprocess
@@ -104,16 +102,7 @@ def main(argv=None):
     rows, summary = slip_deficit.analyse(run, out, a.start, height=height)
     summary.update({"label": label, "mode": a.mode, "smoothing_length_m":
                     a.smoothing_length, "bed_voidage": eps, "bed_height_m": height})
-    dest = ROOT / "doc/validation/frozen-bed" / label
-    dest.mkdir(parents=True, exist_ok=True)
-    with open(dest / "slip.csv", "w") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(list(rows[0]))
-        for r in rows:
-            w.writerow([f"{r[k]:.6g}" for k in r])
-    with open(dest / "slip_summary.json", "w") as f:
-        json.dump(summary, f, indent=1)
-    print(json.dumps(summary, indent=1))
+    slip_deficit.write_results(ROOT / "doc/validation/frozen-bed" / label, rows, summary)
     return 0
 
 

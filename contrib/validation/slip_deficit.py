@@ -241,6 +241,12 @@ def main(argv=None):
                          "bed_height_m); run analyse_run.py first or give --start")
     rows, summary = analyse(run, out, start, a.every, height=height)
     summary["eps_run"] = json.loads(summary_row.read_text())["row"]["eps"]
+    write_results(dest, rows, summary)
+    return 0
+
+
+def write_results(dest, rows, summary):
+    """dest/slip.csv (a row per frame) and dest/slip_summary.json; prints the summary."""
     dest.mkdir(parents=True, exist_ok=True)
     with open(dest / "slip.csv", "w") as f:
         w = csv.writer(f, lineterminator="\n")
@@ -250,7 +256,6 @@ def main(argv=None):
     with open(dest / "slip_summary.json", "w") as f:
         json.dump(summary, f, indent=1)
     print(json.dumps(summary, indent=1))
-    return 0
 
 
 if __name__ == "__main__":
