@@ -139,6 +139,15 @@ def main():
             ax.errorbar(r["U_m_s"] / pt.terminal_velocity, r["eps"], yerr=r["eps_std"],
                         fmt=mk, color="k" if r["lift"] == "on" else "r", ms=5,
                         label=f"Eunoe {r['drag']}, lift {r['lift']}")
+        # The drag balance at the slip the particles see (slip_deficit.py), where sampled.
+        for r in mine:
+            slip = DOC / r["run"] / "slip_summary.json"
+            if slip.exists():
+                e = json.loads(slip.read_text()).get("eps_db_Ueff")
+                if e is not None:
+                    ax.plot(r["U_m_s"] / pt.terminal_velocity, e, "x", color="C3", ms=10,
+                            mew=1.5, zorder=5,
+                            label="drag balance at the particles' slip U_eff")
         ax.set_xlabel("U / U_0")
         ax.set_ylabel("bed voidage")
         ax.set_title(f"{pt.name} ({pt.diameter * 1e3:.2f} mm, {pt.density:.0f} kg/m3)")
