@@ -16,6 +16,12 @@ other, on 1 rank each, and moves on when a run is done.
 - A done run's folder $HOME/eunoe-runs/<run>/ gets `finished` and is skipped from then on.
   A packed run therefore goes after its packing in the same lane.
 
+- `--packing-ranks 2` runs the lane's packings on both cores (the B.1 packing of
+  72,400 alumina particles: about 50 min on 2 ranks, against 2-3 h on 1 beside another
+  lane), so that a packing and its packed run fit one session. The other lane then waits
+  with `--after packing-<particle>`: it starts its first run once that folder has
+  `finished`, so that no more processes run than there are cores.
+
 The lane's log is $HOME/eunoe-runs/lane-<first run>.log.
 """
 
@@ -25,6 +31,7 @@ import datetime
 import json
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -48,6 +55,11 @@ def main(argv=None):
     p.add_argument("runs", nargs="+",
                    choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS))
     p.add_argument("--chunk", type=float, default=2.0)
+    p.add_argument("--packing-ranks", type=int, default=1,
+                   help="MPI ranks of the lane's packings (the coupled runs take 1)")
+    p.add_argument("--after", choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS),
+                   help="wait until this run's folder has `finished` before the first run")
+    p.add_argument("--poll", type=float, default=60.0, help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     RUNS_HOME.mkdir(parents=True, exist_ok=True)
     log = open(RUNS_HOME / f"lane-{a.runs[0]}.log", "a")
@@ -61,6 +73,12 @@ def main(argv=None):
         return subprocess.run([sys.executable] + args, stdout=subprocess.PIPE,
                               stderr=log, text=True)
 
+    if a.after:
+        # The other lane's packing holds both cores until it has finished.
+        say(f"waiting for {a.after} to finish")
+        while not (RUNS_HOME / a.after / "finished").exists():
+            time.sleep(a.poll)
+        say(f"{a.after} has finished")
     for run in a.runs:
         done = RUNS_HOME / run / "finished"
         if done.exists():
@@ -68,7 +86,8 @@ def main(argv=None):
             continue
         if run in PACKINGS:
             say(f"{run}: start or continue")
-            if call([str(HERE / "run_case.py"), run]).returncode != 0:
+            if call([str(HERE / "run_case.py"), run, "--ranks",
+                     str(a.packing_ranks)]).returncode != 0:
                 say(f"{run}: stopped with an error (see its log.txt); the lane ends")
                 return 1
             continue

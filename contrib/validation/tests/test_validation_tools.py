@@ -204,6 +204,39 @@ def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monke
         "averaged at 7.000 s")
 
 
+def test_run_lane_waits_for_the_other_lanes_packing_and_runs_its_own_on_2_ranks(
+        tmp_path, monkeypatch):
+    """--after: no run starts before the named folder has `finished` (the packing on
+    2 ranks holds both cores); --packing-ranks: the lane's packing gets that many ranks."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    calls, sleeps = [], []
+
+    def fake_sleep(seconds):
+        sleeps.append(seconds)
+        if len(sleeps) == 3:  # the packing finishes while the lane waits
+            (tmp_path / "packing-alumina").mkdir()
+            (tmp_path / "packing-alumina" / "finished").write_text("done\n")
+
+    class Ok:
+        returncode = 0
+        stdout = ""
+
+    def fake_run(args, **kwargs):
+        calls.append((len(sleeps), [Path(x).name for x in args[1:2]] + list(args[2:])))
+        return Ok()
+
+    monkeypatch.setattr(run_lane.time, "sleep", fake_sleep)
+    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    assert run_lane.main(["--after", "packing-alumina", "--packing-ranks", "2",
+                          "--poll", "5", "packing-alginate"]) == 0
+    assert sleeps == [5, 5, 5]
+    # Started only after the third poll, on 2 ranks.
+    assert calls == [(3, ["run_case.py", "packing-alginate", "--ranks", "2"])]
+    log = (tmp_path / "lane-packing-alginate.log").read_text()
+    assert "waiting for packing-alumina" in log and "packing-alumina has finished" in log
+
+
 def test_cpu_cost_is_the_runs_cpu_time_over_its_simulated_time(tmp_path):
     """run_case.py records each invocation's CPU time against the simulated time of its
     progress lines (a continued run starts one fluid step after its checkpoint);
