@@ -20,7 +20,8 @@ other, on 1 rank each, and moves on when a run is done.
   72,400 alumina particles: about 50 min on 2 ranks, against 2-3 h on 1 beside another
   lane), so that a packing and its packed run fit one session. The other lane then waits
   with `--after packing-<particle>`: it starts its first run once that folder has
-  `finished`, so that no more processes run than there are cores.
+  `finished`, so that no more processes run than there are cores. `--after` may be
+  given several times (a 2-rank packing that waits for both lanes' runs).
 
 The lane's log is $HOME/eunoe-runs/lane-<first run>.log.
 """
@@ -57,8 +58,10 @@ def main(argv=None):
     p.add_argument("--chunk", type=float, default=2.0)
     p.add_argument("--packing-ranks", type=int, default=1,
                    help="MPI ranks of the lane's packings (the coupled runs take 1)")
-    p.add_argument("--after", choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS),
-                   help="wait until this run's folder has `finished` before the first run")
+    p.add_argument("--after", action="append", default=[],
+                   choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS),
+                   help="wait until this run's folder has `finished` before the first "
+                   "run (repeatable: every one of them)")
     p.add_argument("--poll", type=float, default=60.0, help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     RUNS_HOME.mkdir(parents=True, exist_ok=True)
@@ -73,12 +76,13 @@ def main(argv=None):
         return subprocess.run([sys.executable] + args, stdout=subprocess.PIPE,
                               stderr=log, text=True)
 
-    if a.after:
-        # The other lane's packing holds both cores until it has finished.
-        say(f"waiting for {a.after} to finish")
-        while not (RUNS_HOME / a.after / "finished").exists():
+    for other in a.after:
+        # The other lane's packing holds both cores until it has finished (or, on 2
+        # ranks, this lane's packing waits for the other lanes' runs).
+        say(f"waiting for {other} to finish")
+        while not (RUNS_HOME / other / "finished").exists():
             time.sleep(a.poll)
-        say(f"{a.after} has finished")
+        say(f"{other} has finished")
     for run in a.runs:
         done = RUNS_HOME / run / "finished"
         if done.exists():

@@ -228,13 +228,16 @@ def test_run_lane_waits_for_the_other_lanes_packing_and_runs_its_own_on_2_ranks(
 
     monkeypatch.setattr(run_lane.time, "sleep", fake_sleep)
     monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
-    assert run_lane.main(["--after", "packing-alumina", "--packing-ranks", "2",
-                          "--poll", "5", "packing-alginate"]) == 0
+    (tmp_path / "alumina-U0.1570").mkdir()
+    (tmp_path / "alumina-U0.1570" / "finished").write_text("averaged\n")
+    assert run_lane.main(["--after", "alumina-U0.1570", "--after", "packing-alumina",
+                          "--packing-ranks", "2", "--poll", "5", "packing-alginate"]) == 0
     assert sleeps == [5, 5, 5]
     # Started only after the third poll, on 2 ranks.
     assert calls == [(3, ["run_case.py", "packing-alginate", "--ranks", "2"])]
     log = (tmp_path / "lane-packing-alginate.log").read_text()
     assert "waiting for packing-alumina" in log and "packing-alumina has finished" in log
+    assert "alumina-U0.1570 has finished" in log
 
 
 def test_cpu_cost_is_the_runs_cpu_time_over_its_simulated_time(tmp_path):
