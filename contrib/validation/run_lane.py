@@ -22,6 +22,8 @@ other, on 1 rank each, and moves on when a run is done.
   with `--after packing-<particle>`: it starts its first run once that folder has
   `finished`, so that no more processes run than there are cores. `--after` may be
   given several times (a 2-rank packing that waits for both lanes' runs).
+- `--ranks 2` runs the lane's coupled runs on both cores, one lane alone: an alginate run
+  (10-15 simulated s) then spans fewer sessions than on 1 rank beside another lane.
 
 The lane's log is $HOME/eunoe-runs/lane-<first run>.log.
 """
@@ -56,6 +58,8 @@ def main(argv=None):
     p.add_argument("runs", nargs="+",
                    choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS))
     p.add_argument("--chunk", type=float, default=2.0)
+    p.add_argument("--ranks", type=int, default=1,
+                   help="MPI ranks of the lane's coupled runs (2: one run on both cores)")
     p.add_argument("--packing-ranks", type=int, default=1,
                    help="MPI ranks of the lane's packings (the coupled runs take 1)")
     p.add_argument("--after", action="append", default=[],
@@ -120,7 +124,8 @@ def main(argv=None):
         while True:
             target = min(simulated(run) + a.chunk, time_end)
             say(f"{run}: from {simulated(run):.3f} s to {target:.3f} s")
-            if call([str(HERE / "run_case.py"), run, "--time-end", repr(target)]).returncode:
+            if call([str(HERE / "run_case.py"), run, "--time-end", repr(target), "--ranks",
+                     str(a.ranks)]).returncode:
                 say(f"{run}: stopped with an error (see its log.txt); the lane ends")
                 return 1
             if analyse():

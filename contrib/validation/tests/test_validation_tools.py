@@ -240,6 +240,28 @@ def test_run_lane_waits_for_the_other_lanes_packing_and_runs_its_own_on_2_ranks(
     assert "alumina-U0.1570 has finished" in log
 
 
+def test_run_lane_runs_its_coupled_chunks_on_the_ranks_asked(tmp_path, monkeypatch):
+    """A new run's first chunk goes from 0 to --chunk on --ranks ranks, then the
+    protocol decides."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    calls = []
+
+    class Done:
+        returncode = 0
+        stdout = '{"row": {"state": "averaged"}}'
+
+    def fake_run(args, **kwargs):
+        calls.append([Path(x).name for x in args[1:2]] + list(args[2:]))
+        return Done()
+
+    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    (tmp_path / "alginate-U0.0106").mkdir()  # run_case.py would make it
+    assert run_lane.main(["--chunk", "1.5", "--ranks", "2", "alginate-U0.0106"]) == 0
+    assert calls[:2] == [["run_case.py", "alginate-U0.0106", "--time-end", "1.5", "--ranks",
+                          "2"], ["analyse_run.py", "alginate-U0.0106", "--no-frames"]]
+
+
 def test_cpu_cost_is_the_runs_cpu_time_over_its_simulated_time(tmp_path):
     """run_case.py records each invocation's CPU time against the simulated time of its
     progress lines (a continued run starts one fluid step after its checkpoint);
