@@ -175,15 +175,9 @@ def test_run_lane_reads_the_simulated_time_and_skips_finished_runs(tmp_path, mon
     assert "skipped" in (tmp_path / "lane-alumina-U0.1570.log").read_text()
 
 
-def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monkeypatch):
-    """A run with a time series is analysed first; when the protocol says `averaged`,
-    the lane marks it finished, analyses its frames and starts no chunk of it (the next
-    run follows)."""
-    import run_lane
-    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
-    out = tmp_path / "alumina-U0.1570" / "output-alumina-U0.1570"
-    out.mkdir(parents=True)
-    (out / "alumina-U0.1570_time_series.csv").write_text("time,pressure_drop_Pa\n7.0,3650\n")
+def record_lane_calls(run_lane, monkeypatch):
+    """The lane's subprocesses, recorded (script name and arguments) instead of run; each
+    answers as analyse_run.py does for a run the protocol has averaged."""
     calls = []
 
     class Done:
@@ -195,6 +189,19 @@ def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monke
         return Done()
 
     monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    return calls
+
+
+def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monkeypatch):
+    """A run with a time series is analysed first; when the protocol says `averaged`,
+    the lane marks it finished, analyses its frames and starts no chunk of it (the next
+    run follows)."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    out = tmp_path / "alumina-U0.1570" / "output-alumina-U0.1570"
+    out.mkdir(parents=True)
+    (out / "alumina-U0.1570_time_series.csv").write_text("time,pressure_drop_Pa\n7.0,3650\n")
+    calls = record_lane_calls(run_lane, monkeypatch)
     assert run_lane.main(["alumina-U0.1570"]) == 0
     # Then the frames' analyses, at once, before the folder can be lost.
     assert calls == [["analyse_run.py", "alumina-U0.1570", "--no-frames"],
@@ -245,17 +252,7 @@ def test_run_lane_runs_its_coupled_chunks_on_the_ranks_asked(tmp_path, monkeypat
     protocol decides."""
     import run_lane
     monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
-    calls = []
-
-    class Done:
-        returncode = 0
-        stdout = '{"row": {"state": "averaged"}}'
-
-    def fake_run(args, **kwargs):
-        calls.append([Path(x).name for x in args[1:2]] + list(args[2:]))
-        return Done()
-
-    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    calls = record_lane_calls(run_lane, monkeypatch)
     (tmp_path / "alginate-U0.0106").mkdir()  # run_case.py would make it
     assert run_lane.main(["--chunk", "1.5", "--ranks", "2", "alginate-U0.0106"]) == 0
     assert calls[:2] == [["run_case.py", "alginate-U0.0106", "--time-end", "1.5", "--ranks",
