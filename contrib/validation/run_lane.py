@@ -55,15 +55,14 @@ def simulated(run):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("runs", nargs="+",
-                   choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS))
+    names = sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS)
+    p.add_argument("runs", nargs="+", choices=names)
     p.add_argument("--chunk", type=float, default=2.0)
     p.add_argument("--ranks", type=int, default=1,
                    help="MPI ranks of the lane's coupled runs (2: one run on both cores)")
     p.add_argument("--packing-ranks", type=int, default=1,
                    help="MPI ranks of the lane's packings (the coupled runs take 1)")
-    p.add_argument("--after", action="append", default=[],
-                   choices=sorted(campaign.RUNS_BY_NAME) + sorted(PACKINGS),
+    p.add_argument("--after", action="append", default=[], choices=names,
                    help="wait until this run's folder has `finished` before the first "
                    "run (repeatable: every one of them)")
     p.add_argument("--poll", type=float, default=60.0, help=argparse.SUPPRESS)
