@@ -24,14 +24,14 @@ slip_summary.json (their means):
 - drag_share, pressure_share: sum of the particles' drag and pressure force along +x
   over their buoyant weight (the frames' own forces);
 - drag_check: the drag law evaluated here at (eps_i, u_i - v_i), summed, over the frames'
-  drag (1 when the sampling reproduces what the solver used; Di Felice and Rong only);
+  drag (1 when the sampling reproduces what the solver used; every law of LAWS);
 - eps_p: the particle mean of eps_i; flux_p = mean eps_i u_i,x; solids_p = mean eps_i
   v_i,x; U_eff = flux_p - solids_p; flux_volume: the volume mean of eps u_x over the
   bed's cells (the continuity check, about U);
 - the same per ring (core r < 0.5 R, middle, outer r > 0.8 R);
 - block_<scale>: the particles' mean of their block's volume-mean flux eps u_x (BLOCKS;
   the whole bed's is flux_volume, the particles' own is flux_p);
-- eps_db_U, eps_db_Ueff: the drag balance at U and at U_eff (Di Felice and Rong).
+- eps_db_U, eps_db_Ueff: the drag balance at U and at U_eff.
 """
 
 import argparse
@@ -63,6 +63,9 @@ BLOCKS = (("ring", 1, 10.0), ("ring_8_cells", 1, 8 / 132), ("quadrant_4_cells", 
           ("sector_1_cell", 16, 1 / 132))
 
 
+LAWS = ("rong", "difelice", "beetstra", "gidaspow", "gidaspow_lethe")
+
+
 def chi(law, eps, re):
     """The exponent of the Di Felice family (MODELS.md "Fluid-particle forces")."""
     bump = np.exp(-(1.5 - np.log10(re)) ** 2 / 2)
@@ -70,25 +73,50 @@ def chi(law, eps, re):
         return 2.65 * (eps + 1) - (5.3 - 3.5 * eps) * eps**2 * bump
     if law == "difelice":
         return 3.7 - 0.65 * bump
-    raise ValueError(f"drag law '{law}': only 'rong' and 'difelice' are evaluated here")
+    raise ValueError(f"drag law '{law}': chi is defined for 'rong' and 'difelice' only")
+
+
+def beta(law, eps, slip, d, rho_f=campaign.RHO_F, mu=campaign.MU):
+    """The per-particle drag coefficient, F_d = beta (u - v), of each law of MODELS.md
+    "Fluid-particle forces", written here from the equations (not from the C++), so that
+    drag_check tests the solver's forces; Re_p = eps rho_f d |u - v| / mu (Eq. 6.23).
+    - Di Felice, Rong: 1/2 C_D0 rho_f pi d^2/4 |u - v| eps^(2 - chi) (Eq. 2.50);
+    - Beetstra: 3 pi mu d eps F(eps, Re_p), with sqrt(1 - eps) (MODELS.md's correction);
+    - Gidaspow: beta_V V_p / (1 - eps), Ergun below eps = 0.8, Wen-Yu above;
+    - gidaspow_lethe: Gidaspow's beta / eps (Lethe's form, which the thesis ran)."""
+    eps = np.clip(np.asarray(eps, dtype=float), 1e-12, 1.0)
+    slip = np.asarray(slip, dtype=float)
+    re = np.maximum(eps * rho_f * d * slip / mu, 1e-12)
+    if law in ("rong", "difelice"):
+        cd0 = (0.63 + 4.8 / np.sqrt(re)) ** 2
+        return 0.5 * cd0 * rho_f * math.pi * d**2 / 4 * slip * eps ** (2 - chi(law, eps, re))
+    if law == "beetstra":
+        phi = 1 - eps
+        f = (10 * phi / eps**2 + eps**2 * (1 + 1.5 * np.sqrt(phi))
+             + 0.413 * re / (24 * eps**2) * (1 / eps + 3 * eps * phi + 8.4 * re**-0.343)
+             / (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2)))
+        return 3 * math.pi * mu * d * eps * f
+    if law in ("gidaspow", "gidaspow_lethe"):
+        vp = math.pi * d**3 / 6
+        cd = np.where(re < 1000, 24 / re * (1 + 0.15 * re**0.687), 0.44)
+        ergun = vp * (150 * (1 - eps) * mu / (eps * d**2) + 1.75 * rho_f * slip / d)
+        wen_yu = vp * 0.75 * cd * rho_f * slip / d * eps ** (1 - 2.65)
+        b = np.where(eps < 0.8, ergun, wen_yu)
+        return b / eps if law == "gidaspow_lethe" else b
+    raise ValueError(f"drag law '{law}': one of {', '.join(LAWS)}")
 
 
 def drag_x(law, eps, rel, d, rho_f=campaign.RHO_F, mu=campaign.MU):
-    """Axial drag on each particle, F_d = beta (u - v) with beta = 1/2 C_D0 rho_f pi d^2/4
-    |u - v| eps^(2 - chi), Re_p = eps rho_f d |u - v| / mu (MODELS.md, thesis Eq. 2.50)."""
+    """Axial drag on each particle, beta (u - v)_x, at its void fraction eps and slip
+    rel = u - v (one row per particle)."""
     slip = np.linalg.norm(rel, axis=1)
-    re = np.maximum(eps * rho_f * d * slip / mu, 1e-12)
-    cd0 = (0.63 + 4.8 / np.sqrt(re)) ** 2
-    beta = 0.5 * cd0 * rho_f * math.pi * d**2 / 4 * slip * eps ** (2 - chi(law, eps, re))
-    return beta * rel[:, 0]
+    return beta(law, eps, slip, d, rho_f, mu) * rel[:, 0]
 
 
 def balance_drag(law, eps, U, d, rho_f=campaign.RHO_F, mu=campaign.MU):
-    """The drag balance's drag at superficial velocity U: 1/8 rho_f U^2 C_D0 pi d^2
-    eps^-chi, Re_p = rho_f U d / mu (MODELS.md "Bed expansion")."""
-    re = rho_f * U * d / mu
-    cd0 = (0.63 + 4.8 / math.sqrt(re)) ** 2
-    return rho_f * U**2 * cd0 * math.pi * d**2 / 8 * eps ** (-chi(law, eps, re))
+    """The drag balance's drag at superficial velocity U (MODELS.md "Bed expansion"): a
+    particle at rest in a uniform bed of void fraction eps, passed at u = U / eps."""
+    return float(beta(law, eps, U / eps, d, rho_f, mu) * U / eps)
 
 
 def drag_balance(law, U, particle):
@@ -148,10 +176,7 @@ def frame_slip(fluid, particles, law, particle, bottom, height, radius=campaign.
     row = {"drag_share": float(drag.sum() / w.sum()),
            "pressure_share": float(pressure.sum() / w.sum()),
            "eps_p": float(eps.mean())}
-    if law in ("rong", "difelice"):
-        row["drag_check"] = float(drag_x(law, eps, u - v, d).sum() / drag.sum())
-    else:
-        row["drag_check"] = float("nan")
+    row["drag_check"] = float(drag_x(law, eps, u - v, d).sum() / drag.sum())
     flux, solids = eps * u[:, 0], eps * v[:, 0]
     row["flux_p"] = float(flux.mean())
     row["solids_p"] = float(solids.mean())
@@ -215,9 +240,8 @@ def analyse(run, out, start, every=1, bottom=campaign.DISTRIBUTOR_X, height=None
                     "to_s": rows[-1]["time"], "U": run.U,
                     "U_eff_over_U": summary["U_eff"] / run.U,
                     "U_eff_std": float(np.std([r["U_eff"] for r in rows]))})
-    if run.drag in ("rong", "difelice"):
-        summary["eps_db_U"] = drag_balance(run.drag, run.U, run.particle)
-        summary["eps_db_Ueff"] = drag_balance(run.drag, summary["U_eff"], run.particle)
+    summary["eps_db_U"] = drag_balance(run.drag, run.U, run.particle)
+    summary["eps_db_Ueff"] = drag_balance(run.drag, summary["U_eff"], run.particle)
     return rows, summary
 
 

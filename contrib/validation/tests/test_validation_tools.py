@@ -302,7 +302,8 @@ def test_start_check_compares_each_packed_run_with_its_spread_twin():
     assert campaign.start_check(rows)[0]["verdict"] == "fail"
 
 
-@pytest.mark.parametrize("law", ["rong", "difelice"])
+@pytest.mark.parametrize("law", ["rong", "difelice", "beetstra", "gidaspow",
+                                 "gidaspow_lethe"])
 def test_slip_deficit_drag_balance_agrees_with_eunoe_bed_expansion(law):
     """slip_deficit.py's drag balance (Python) against eunoe-bed-expansion's (C++), the
     committed predictions.csv, at every velocity of the campaign; and the per-particle
