@@ -49,6 +49,98 @@ def finish(fig, axes, xlabel, ylabel, name):
     plt.close(fig)
 
 
+
+MARKERS = {"rong": "o", "difelice": "s", "beetstra": "^", "gidaspow": "D",
+           "gidaspow_lethe": "v"}
+LAW_CURVES = (("rong", "drag balance, Rong", "-"),
+              ("difelice", "drag balance, Di Felice", "--"),
+              ("beetstra", "drag balance, Beetstra", "-."),
+              ("gidaspow", "drag balance, Gidaspow", ":"),
+              ("gidaspow_lethe", "drag balance, Gidaspow / eps (Lethe)", (0, (1, 3))))
+# The drag-law comparison (thesis Fig. 6.12) is at this inlet velocity (alumina).
+DRAG_LAW_U = 0.122
+
+
+def eps_at_slip(run):
+    """The drag balance at the slip the particles see (slip_deficit.py), or None."""
+    slip = DOC / run / "slip_summary.json"
+    return json.loads(slip.read_text()).get("eps_db_Ueff") if slip.exists() else None
+
+
+def plot_voidage(rows, curves):
+    """voidage.png: bed voidage against U/U_0 for each particle (thesis Fig. 6.9) with the
+    drag-balance and Richardson-Zaki curves, and the drag laws at DRAG_LAW_U (Fig. 6.12).
+    Filled markers: averaged runs; hollow: not yet averaged; blue: a packed start."""
+    import matplotlib.pyplot as plt
+    rows = [r for r in rows if np.isfinite(r["eps"])]
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5.2),
+                             gridspec_kw={"width_ratios": [1, 1, 0.8]})
+    for ax, pt in zip(axes, (campaign.ALUMINA, campaign.ALGINATE)):
+        c = [r for r in curves if r["particle"] == pt.name]
+        x = np.array([float(r["U_over_U0"]) for r in c])
+        for law, label, style in LAW_CURVES:
+            ax.plot(x, [float(r[f"eps_{law}"]) for r in c], ls=style, lw=1.0, label=label)
+        for key, label, style in (("eps_rz", "Richardson-Zaki, k (Eq. 5.4)", "-"),
+                                  ("eps_rz_k1", "Richardson-Zaki, k = 1", "--")):
+            ax.plot(x, [float(r[key]) for r in c], ls=style, lw=1.4, color="0.5",
+                    label=label)
+        for r in (r for r in rows if r["particle"] == pt.name):
+            done = r["state"] == "averaged"
+            packed = r["run"].endswith("-packed")
+            color = "C0" if packed else ("k" if r["lift"] == "on" else "r")
+            ax.errorbar(r["U_m_s"] / pt.terminal_velocity, r["eps"], yerr=r["eps_std"],
+                        fmt=MARKERS[r["drag"]], color=color, ms=6,
+                        mfc=color if done else "none", capsize=2,
+                        label=f"Eunoe {r['drag']}, lift {r['lift']}"
+                              + (", packed start" if packed else "")
+                              + ("" if done else " (not yet averaged)"))
+            e = eps_at_slip(r["run"])
+            if e is not None:
+                ax.plot(r["U_m_s"] / pt.terminal_velocity, e, "x", color="C3", ms=10,
+                        mew=1.5, zorder=5, label="drag balance at the particles' slip U_eff")
+        ax.set_xlabel("U / U_0")
+        ax.set_ylabel("bed voidage")
+        ax.set_title(f"{pt.name} ({pt.diameter * 1e3:.2f} mm, {pt.density:.0f} kg/m3)")
+        ax.set_xlim(0.1, 0.4)
+        ax.grid(alpha=0.3)
+    # The drag laws side by side at one velocity: each law's balance, its run, and the
+    # balance at the slip its particles see; Richardson-Zaki as horizontal lines.
+    ax = axes[2]
+    pt = campaign.ALUMINA
+    c = next(r for r in read_csv(DOC / "predictions.csv")
+             if r["particle"] == pt.name and abs(float(r["U_m_s"]) - DRAG_LAW_U) < 1e-6)
+    for key, style in (("eps_rz", "-"), ("eps_rz_k1", "--")):
+        ax.axhline(float(c[key]), ls=style, lw=1.4, color="0.5")
+    for k, (law, label, _) in enumerate(LAW_CURVES):
+        ax.plot(k, float(c[f"eps_{law}"]), "_", color=f"C{k}", ms=22, mew=2.5)
+        for r in rows:
+            if (r["particle"] == pt.name and r["drag"] == law and r["lift"] == "on"
+                    and abs(r["U_m_s"] - DRAG_LAW_U) < 1e-6 and not r["run"].endswith("-packed")):
+                done = r["state"] == "averaged"
+                ax.errorbar(k, r["eps"], yerr=r["eps_std"], fmt=MARKERS[law], color="k",
+                            ms=6, mfc="k" if done else "none", capsize=2)
+                e = eps_at_slip(r["run"])
+                if e is not None:
+                    ax.plot(k, e, "x", color="C3", ms=10, mew=1.5, zorder=5)
+    ax.set_xticks(range(len(LAW_CURVES)))
+    ax.set_xticklabels(["Rong", "Di Felice", "Beetstra", "Gidaspow", "Gidaspow\n(Lethe)"])
+    ax.set_xlim(-0.5, len(LAW_CURVES) - 0.5)
+    ax.set_ylabel("bed voidage")
+    ax.set_title(f"alumina, U = {DRAG_LAW_U} m/s: drag laws (Fig. 6.12)\n"
+                 "bar: the law's drag balance; grey: Richardson-Zaki", fontsize=9)
+    ax.grid(alpha=0.3)
+    handles, labels = [], []
+    for a in axes[:2]:
+        for h, l in zip(*a.get_legend_handles_labels()):
+            if l not in labels:
+                handles.append(h)
+                labels.append(l)
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5, frameon=False)
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
+    fig.savefig(DOC / "voidage.png", dpi=120)
+    plt.close(fig)
+
+
 def main():
     import matplotlib
     matplotlib.use("Agg")
@@ -115,50 +207,7 @@ def main():
               f"{r['eps'] - r['eps_rz_k']:+.4f} | {r['eps'] - r['eps_rz_k1']:+.4f} | "
               f"{ch:.2f} | {r['core_s_per_sim_s']:.0f} |")
 
-    # Voidage against U/U_0.
-    curves = read_csv(DOC / "curves.csv")
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for ax, pt in zip(axes, (campaign.ALUMINA, campaign.ALGINATE)):
-        c = [r for r in curves if r["particle"] == pt.name]
-        x = np.array([float(r["U_over_U0"]) for r in c])
-        for key, label, style in (("eps_rong", "drag balance, Rong", "-"),
-                                  ("eps_difelice", "drag balance, Di Felice", "--"),
-                                  ("eps_beetstra", "drag balance, Beetstra", "-."),
-                                  ("eps_gidaspow", "drag balance, Gidaspow", ":"),
-                                  ("eps_gidaspow_lethe", "drag balance, Gidaspow / eps "
-                                   "(Lethe)", (0, (1, 3))),
-                                  ("eps_rz", "Richardson-Zaki, k (Eq. 5.4)", "-"),
-                                  ("eps_rz_k1", "Richardson-Zaki, k = 1", "--")):
-            y = np.array([float(r[key]) for r in c])
-            ax.plot(x, y, ls=style, lw=1.2 if "rz" in key else 1.0, label=label,
-                    color="0.5" if "rz" in key else None)
-        mine = [r for r in rows if r["particle"] == pt.name]
-        for r in mine:
-            mk = {"rong": "o", "difelice": "s", "beetstra": "^", "gidaspow": "D",
-                  "gidaspow_lethe": "v"}[r["drag"]]
-            ax.errorbar(r["U_m_s"] / pt.terminal_velocity, r["eps"], yerr=r["eps_std"],
-                        fmt=mk, color="k" if r["lift"] == "on" else "r", ms=5,
-                        label=f"Eunoe {r['drag']}, lift {r['lift']}")
-        # The drag balance at the slip the particles see (slip_deficit.py), where sampled.
-        for r in mine:
-            slip = DOC / r["run"] / "slip_summary.json"
-            if slip.exists():
-                e = json.loads(slip.read_text()).get("eps_db_Ueff")
-                if e is not None:
-                    ax.plot(r["U_m_s"] / pt.terminal_velocity, e, "x", color="C3", ms=10,
-                            mew=1.5, zorder=5,
-                            label="drag balance at the particles' slip U_eff")
-        ax.set_xlabel("U / U_0")
-        ax.set_ylabel("bed voidage")
-        ax.set_title(f"{pt.name} ({pt.diameter * 1e3:.2f} mm, {pt.density:.0f} kg/m3)")
-        ax.set_xlim(0.1, 0.4)
-        handles, labels = ax.get_legend_handles_labels()
-        uniq = dict(zip(labels, handles))
-        ax.legend(uniq.values(), uniq.keys(), fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(DOC / "voidage.png", dpi=120)
-    plt.close(fig)
+    plot_voidage(rows, read_csv(DOC / "curves.csv"))
 
     # Pressure drop against time.
     fig, ax = plt.subplots(figsize=(8, 4.2))
