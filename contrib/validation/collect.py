@@ -49,7 +49,6 @@ def finish(fig, axes, xlabel, ylabel, name):
     plt.close(fig)
 
 
-
 MARKERS = {"rong": "o", "difelice": "s", "beetstra": "^", "gidaspow": "D",
            "gidaspow_lethe": "v"}
 LAW_CURVES = (("rong", "drag balance, Rong", "-"),
