@@ -13,7 +13,8 @@ other, on 1 rank each, and moves on when a run is done.
   frames, slip_deficit.py), before its folder can be lost.
 - A run that already has a time series (continued from an earlier lane) is analysed
   before its next chunk, and is done without one if the protocol says so.
-- A done run's folder $HOME/eunoe-runs/<run>/ gets `finished` and is skipped from then on.
+- A done run's folder $HOME/eunoe-runs/<run>/ gets `finished` once its frames are
+  analysed, and is skipped from then on.
   A packed run therefore goes after its packing in the same lane.
 
 - `--packing-ranks 2` runs the lane's packings on both cores (the B.1 packing of
@@ -106,13 +107,15 @@ def main(argv=None):
             state = json.loads(out.stdout)["row"]["state"] if out.returncode == 0 else "?"
             say(f"{run}: at {simulated(run):.3f} s, state {state}")
             if state == "averaged" or simulated(run) >= time_end - 1e-9:
-                done.write_text(f"{state} at {simulated(run):.3f} s\n")
                 # The frames' analyses at once, while the folder is surely there (a
                 # session may find it gone): channelling, radial profiles, what carries
-                # the bed, mixing, and the slip the particles see.
+                # the bed, mixing, and the slip the particles see. `finished` comes
+                # after them: a lane waiting `--after` this run would otherwise start
+                # beside them, one process more than there are cores.
                 for script in ("analyse_run.py", "slip_deficit.py"):
                     code = call([str(HERE / script), run]).returncode
                     say(f"{run}: {script} with the frames, exit {code}")
+                done.write_text(f"{state} at {simulated(run):.3f} s\n")
                 return True
             return False
 

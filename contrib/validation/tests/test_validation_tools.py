@@ -175,6 +175,10 @@ def test_run_lane_reads_the_simulated_time_and_skips_finished_runs(tmp_path, mon
     assert "skipped" in (tmp_path / "lane-alumina-U0.1570.log").read_text()
 
 
+def finished_markers(run_lane):
+    return run_lane.RUNS_HOME.glob("*/finished")
+
+
 def record_lane_calls(run_lane, monkeypatch):
     """The lane's subprocesses, recorded (script name and arguments) instead of run; each
     answers as analyse_run.py does for a run the protocol has averaged."""
@@ -186,6 +190,9 @@ def record_lane_calls(run_lane, monkeypatch):
 
     def fake_run(args, **kwargs):
         calls.append([Path(x).name for x in args[1:2]] + list(args[2:]))
+        # No run is marked finished before its frames are analysed: a lane waiting
+        # `--after` it would start beside the analyses.
+        assert not any(finished_markers(run_lane)), "finished before the frames' analyses"
         return Done()
 
     monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
