@@ -198,8 +198,10 @@ def main():
         d = json.loads(j.read_text())
         r, x = d["row"], d["extra"]
         ch = x.get("channelling", {}).get("ratio", float("nan"))
+        # Two decimals fewer for the alumina's 3,600 Pa than for the alginate's 44 Pa.
+        p = 0 if r["dp_Pa"] > 1000 else 2
         print(f"| {r['run']} | {r['state']} | {x['average_from_s']:.2f}-{r['t_end_s']:.2f} | "
-              f"{r['dp_Pa']:.0f} +- {r['dp_sem_Pa']:.1f} (std {r['dp_std_Pa']:.0f}) | "
+              f"{r['dp_Pa']:.{p}f} +- {r['dp_sem_Pa']:.{p + 1}f} (std {r['dp_std_Pa']:.{p}f}) | "
               f"{r['dp_Pa'] / r['dp_expected_Pa']:.4f} | {r['support_fluid']:.4f} | "
               f"{r['eps']:.4f} +- {r['eps_sem']:.4f} (std {r['eps_std']:.4f}) | "
               f"{r['drift_eps_per_s']:+.4f} | {r['eps'] - r['eps_drag_balance']:+.4f} | "
