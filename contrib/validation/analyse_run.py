@@ -3,6 +3,7 @@
 run's small result files in doc/validation/<run>/.
 
     analyse_run.py <run> [--run-dir DIR] [--window W] [--min-transient T]
+                         [--no-frames] [--series-from-doc]
 
 Reads DIR/output-<run>/ (DIR = $HOME/eunoe-runs/<run>, run_case.py's folder): the time
 series (pressure drop, bed height, bed voidage by the pressure slope, the support budget,
@@ -18,14 +19,25 @@ Issue 20's protocol:
 - the drift: the fitted slope of the voidage from the bed height, 1 - N V_p / (A H(t)),
   over a window;
 - the averaging window: the earliest start, from that entry on in 0.1 s steps, whose
-  window to the end lasts at least the particle's averaging window and whose drift moves
-  the voidage by at most 0.005 (`drift_free_start`): a noisy voidage enters its band
-  while the bed still contracts, and a window that keeps the contraction never passes;
+  window to the end lasts at least the particle's averaging window, whose drift moves
+  the voidage from the bed height by at most 0.005, and on which the reported voidage
+  (the pressure slope) shows no trend beyond 0.005 that its noise resolves (the line
+  fitted to 10 batch means, |change| <= 0.005 or |slope| < 2 SE: `pseudo_steady_start`).
+  A noisy voidage enters its band while the bed still contracts, and a window that keeps
+  the contraction never passes. The second test is the eleventh session's: the alginate
+  beds' heights went U-shaped (contraction, then re-expansion), which fits a small
+  height drift while the pressure-slope voidage still rose through the window;
 - `state`: "averaged" once such a window exists, both now and on the series cut
   `CONFIRM_S` (1 s) shorter (one lucky fit does not end a run); else "running", with the
   statistics from the entry on;
 - the statistics over the window: mean, standard deviation and the standard error of
   the mean by batch means (10 batches).
+
+`--no-frames` skips the .vtu analysis and keeps the frames' results of the run's last
+summary_row.json, with `frames_from_s`, the window start they were averaged from.
+`--series-from-doc` applies the protocol again to the committed time series
+(doc/validation/<run>/time_series.csv, every 10th fluid step) of a run whose folder is
+gone: it implies --no-frames and keeps the last summary's cost.
 """
 
 import argparse
@@ -46,7 +58,8 @@ ROOT = HERE.parent.parent
 sys.path.insert(0, str(ROOT / "contrib/postprocessing/src"))
 from eunoe_post.fluidized_bed.steady_state import (batch_means, drift,  # noqa: E402
                                                    drift_free_start,
-                                                   find_pseudo_steady_state)
+                                                   find_pseudo_steady_state,
+                                                   pseudo_steady_start, trend)
 from eunoe_post.io import read_pvd  # noqa: E402
 
 SUMMARY_COLUMNS = ["run", "particle", "U_m_s", "drag", "lift", "dp_Pa", "dp_std_Pa",
@@ -65,6 +78,45 @@ def read_series(path):
     if not rows:
         raise SystemExit(f"{path}: no rows yet")
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def read_previous_summary(path):
+    """The run's last summary_row.json ({} before its first analysis)."""
+    if not path.exists():
+        return {}
+    with open(path) as f:
+        return json.load(f)
+
+
+FRAME_KEYS = ("channelling", "fluid_support", "mixing_flows_through")
+
+
+def frame_results(previous):
+    """The frames' results of the last summary, kept by a run analysed without its
+    frames, with the window start they were averaged from (`frames_from_s`; older
+    summaries did not record it: their window's start)."""
+    pe = previous.get("extra", {})
+    kept = {k: pe[k] for k in FRAME_KEYS if k in pe}
+    if kept:
+        kept["frames_from_s"] = pe.get("frames_from_s", pe.get("average_from_s"))
+    return kept
+
+
+def write_series(f, s):
+    w = csv.writer(f, lineterminator="\n")
+    keys = list(s)
+    w.writerow(keys)
+    for i in range(0, len(s["time"]), 10):
+        w.writerow([f"{s[k][i]:.6g}" for k in keys])
+
+
+def write_atomically(path, write):
+    """Write through a temporary file renamed over ``path``: an interrupted analysis
+    leaves the last complete file."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as f:
+        write(f)
+    tmp.replace(path)
 
 
 def cost(log):
@@ -189,11 +241,22 @@ def main(argv=None):
     p.add_argument("--window", type=float)
     p.add_argument("--min-transient", type=float, default=0.5)
     p.add_argument("--no-frames", action="store_true", help="skip the .vtu analysis")
+    p.add_argument("--series-from-doc", action="store_true",
+                   help="the committed time series, for a run whose folder is gone")
     a = p.parse_args(argv)
     run = campaign.RUNS_BY_NAME[a.run]
     pt = run.particle
     out = (a.run_dir or RUNS_HOME / run.name) / f"output-{run.name}"
-    s = read_series(out / f"{run.name}_time_series.csv")
+    dest = ROOT / "doc/validation" / run.name
+    previous = read_previous_summary(dest / "summary_row.json")
+    if a.series_from_doc:
+        if not previous:
+            raise SystemExit(f"{dest / 'summary_row.json'}: --series-from-doc needs the "
+                             "run's last summary (its cost)")
+        a.no_frames = True
+        s = read_series(dest / "time_series.csv")
+    else:
+        s = read_series(out / f"{run.name}_time_series.csv")
     t = s["time"]
     t_end = float(t[-1])
     window = min(a.window or pt.average_window, 0.5 * t_end)
@@ -202,27 +265,39 @@ def main(argv=None):
     first = max(t_steady if st.reached else t_end - window, a.min_transient)
     eps_h = 1 - pt.volume / (campaign.AREA_MESH * s["bed_height_m"])
     # The averaging window: the earliest start from the thesis's entry on whose window
-    # to the end is at least the particle's averaging time and drifts by at most
-    # MAX_DRIFT_EPS (drift_free_start: the noisy pressure-slope voidage enters its band
-    # while the bed still contracts). The same search on the series one confirmation
-    # interval shorter must succeed too, so that one lucky fit does not end a run.
-    found = drift_free_start(t, eps_h, first, pt.average_window, campaign.MAX_DRIFT_EPS)
+    # to the end is at least the particle's averaging time, whose height voidage drifts
+    # by at most MAX_DRIFT_EPS (the noisy pressure-slope voidage enters its band while
+    # the bed still contracts) and whose pressure-slope voidage shows no resolved trend
+    # beyond it (a U-shaped height hides one). The same search on the series one
+    # confirmation interval shorter must succeed too, so that one lucky fit does not
+    # end a run.
+    eps = s["bed_voidage"]
+    found = pseudo_steady_start(t, eps_h, eps, first, pt.average_window,
+                                campaign.MAX_DRIFT_EPS)
     shorter = t <= t_end - campaign.CONFIRM_S + 1e-9
-    confirmed = math.isfinite(drift_free_start(t[shorter], eps_h[shorter], first,
-                                               pt.average_window, campaign.MAX_DRIFT_EPS))
+    confirmed = math.isfinite(pseudo_steady_start(t[shorter], eps_h[shorter],
+                                                  eps[shorter], first, pt.average_window,
+                                                  campaign.MAX_DRIFT_EPS))
     start = found if math.isfinite(found) else first
     sel = t >= start - 1e-12
     dp_b = batch_means(t, s["pressure_drop_Pa"], start)
     eps_b = batch_means(t, s["bed_voidage"], start)
     drift_eps = drift(t, eps_h, start)
+    eps_trend = trend(t, eps, start)
     support = float(np.mean(s["fluid_carries_N"][sel] / s["buoyant_weight_N"][sel]))
     averaged = st.reached and math.isfinite(found) and confirmed
     pred = campaign.prediction(run, ROOT / "doc/validation/predictions.csv")
-    c, simulated = cost(out / "log.txt")
-    c_cpu, simulated_cpu = cpu_cost(out / "cpu.txt")
-    cost_source = "wall"
-    if math.isfinite(c_cpu):
-        c, cost_source = c_cpu, "cpu"
+    if a.series_from_doc:
+        pe = previous["extra"]
+        c, simulated = previous["row"]["core_s_per_sim_s"], pe.get("simulated_s_in_log")
+        cost_source = pe.get("cost_source", "wall")
+        simulated_cpu = pe.get("simulated_s_cpu_measured", 0.0)
+    else:
+        c, simulated = cost(out / "log.txt")
+        c_cpu, simulated_cpu = cpu_cost(out / "cpu.txt")
+        cost_source = "wall"
+        if math.isfinite(c_cpu):
+            c, cost_source = c_cpu, "cpu"
     row = {
         "run": run.name, "particle": pt.name, "U_m_s": run.U, "drag": run.drag,
         "lift": "on" if run.lift else "off",
@@ -239,6 +314,8 @@ def main(argv=None):
     }
     extra = {"average_from_s": start, "thesis_entry_s": first, "window_s": window,
              "drift_free_confirmed": bool(confirmed),
+             "eps_trend_change": eps_trend.change,
+             "eps_trend_change_se": eps_trend.slope_se * eps_trend.duration,
              "averaged_s": t_end - start, "batch_length_s": eps_b.batch_length,
              "dp_expected_circle_Pa": pt.buoyant_weight_per_area(campaign.AREA_CIRCLE),
              "bed_height_m": float(np.mean(s["bed_height_m"][sel])),
@@ -247,9 +324,28 @@ def main(argv=None):
                                                  float(np.mean(s["bed_height_m"][sel]))),
              "simulated_s_in_log": simulated, "cost_source": cost_source,
              "simulated_s_cpu_measured": simulated_cpu}
-    dest = ROOT / "doc/validation" / run.name
+    if a.series_from_doc:
+        pe = previous["extra"]
+        # The height test alone, on the same committed series: where it finds the same
+        # start, the pressure-slope trend test moves nothing (a start found on the full
+        # series may differ by the sampling alone).
+        height_only = drift_free_start(t, eps_h, first, pt.average_window,
+                                       campaign.MAX_DRIFT_EPS)
+        if previous["row"]["state"] == row["state"] and height_only == found:
+            # The protocol keeps the window: keep its statistics, taken from every fluid
+            # step (the committed series' every 10th step aliases the fast pressure
+            # fluctuations), and add the trend the new test looked at.
+            row = previous["row"]
+            extra = dict(pe, eps_trend_change=extra["eps_trend_change"],
+                         eps_trend_change_se=extra["eps_trend_change_se"],
+                         trend_series="doc/validation time_series.csv")
+        else:
+            extra["series"] = "doc/validation time_series.csv (every 10th fluid step)"
     dest.mkdir(parents=True, exist_ok=True)
-    if not a.no_frames:
+    if a.no_frames:
+        extra.update(frame_results(previous))
+    else:
+        extra["frames_from_s"] = start
         fluid_pvd = out / f"{run.name}.pvd"
         if fluid_pvd.exists():
             fp = fluid_profiles(fluid_pvd, start, campaign.DISTRIBUTOR_X,
@@ -286,14 +382,10 @@ def main(argv=None):
                                     f"{pp['v_p_x_m_s'][k]:.5f}",
                                     f"{pp['particle_share'][k]:.5f}"])
     # The time series, every 10th fluid step (0.01 s), for the plots.
-    with open(dest / "time_series.csv", "w") as f:
-        w = csv.writer(f, lineterminator="\n")
-        keys = list(s)
-        w.writerow(keys)
-        for i in range(0, len(t), 10):
-            w.writerow([f"{s[k][i]:.6g}" for k in keys])
-    with open(dest / "summary_row.json", "w") as f:
-        json.dump({"row": row, "extra": extra}, f, indent=1)
+    if not a.series_from_doc:
+        write_atomically(dest / "time_series.csv", lambda f: write_series(f, s))
+    write_atomically(dest / "summary_row.json",
+                     lambda f: json.dump({"row": row, "extra": extra}, f, indent=1))
     print(json.dumps({"row": row, "extra": extra}, indent=1))
     return 0
 

@@ -25,6 +25,10 @@ other, on 1 rank each, and moves on when a run is done.
   given several times (a 2-rank packing that waits for both lanes' runs).
 - `--ranks 2` runs the lane's coupled runs on both cores, one lane alone: an alginate run
   (10-15 simulated s) then spans fewer sessions than on 1 rank beside another lane.
+- `--rotate` runs the lane's packings first and then gives each coupled run one chunk in
+  turn, until each is done: runs that all need many sessions (the alginate runs, about
+  20 simulated s each as in the thesis) then advance together, and each stop finds all
+  of them further on.
 
 The lane's log is $HOME/eunoe-runs/lane-<first run>.log.
 """
@@ -66,6 +70,8 @@ def main(argv=None):
     p.add_argument("--after", action="append", default=[], choices=names,
                    help="wait until this run's folder has `finished` before the first "
                    "run (repeatable: every one of them)")
+    p.add_argument("--rotate", action="store_true",
+                   help="the packings first, then one chunk of each coupled run in turn")
     p.add_argument("--poll", type=float, default=60.0, help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     RUNS_HOME.mkdir(parents=True, exist_ok=True)
@@ -87,50 +93,84 @@ def main(argv=None):
         while not (RUNS_HOME / other / "finished").exists():
             time.sleep(a.poll)
         say(f"{other} has finished")
-    for run in a.runs:
-        done = RUNS_HOME / run / "finished"
-        if done.exists():
+    def finished(run):
+        if (RUNS_HOME / run / "finished").exists():
             say(f"{run}: finished, skipped")
+            return True
+        return False
+
+    def analyse(run):
+        """The protocol's state at the run's simulated time; True when it is done."""
+        time_end = campaign.RUNS_BY_NAME[run].particle.time_end
+        out = call([str(HERE / "analyse_run.py"), run, "--no-frames"])
+        state = json.loads(out.stdout)["row"]["state"] if out.returncode == 0 else "?"
+        say(f"{run}: at {simulated(run):.3f} s, state {state}")
+        if state == "averaged" or simulated(run) >= time_end - 1e-9:
+            # The frames' analyses at once, while the folder is surely there (a session
+            # may find it gone): channelling, radial profiles, what carries the bed,
+            # mixing, and the slip the particles see. `finished` comes after them: a
+            # lane waiting `--after` this run would otherwise start beside them, one
+            # process more than there are cores.
+            for script in ("analyse_run.py", "slip_deficit.py"):
+                code = call([str(HERE / script), run]).returncode
+                say(f"{run}: {script} with the frames, exit {code}")
+            (RUNS_HOME / run / "finished").write_text(
+                f"{state} at {simulated(run):.3f} s\n")
+            return True
+        return False
+
+    def chunk(run):
+        """One chunk of the run; False when it stopped with an error."""
+        time_end = campaign.RUNS_BY_NAME[run].particle.time_end
+        target = min(simulated(run) + a.chunk, time_end)
+        say(f"{run}: from {simulated(run):.3f} s to {target:.3f} s")
+        if call([str(HERE / "run_case.py"), run, "--time-end", repr(target), "--ranks",
+                 str(a.ranks)]).returncode:
+            say(f"{run}: stopped with an error (see its log.txt); the lane ends")
+            return False
+        return True
+
+    def start(run):
+        """A run continued from an earlier lane is analysed first: it may be done
+        already (its last chunk ended with the lane, or the protocol changed since).
+        True while it still needs chunks."""
+        return not (simulated(run) > 0 and analyse(run))
+
+    def pack(run):
+        say(f"{run}: start or continue")
+        if call([str(HERE / "run_case.py"), run, "--ranks",
+                 str(a.packing_ranks)]).returncode != 0:
+            say(f"{run}: stopped with an error (see its log.txt); the lane ends")
+            return False
+        return True
+
+    if a.rotate:
+        # The packings first, then one chunk of each coupled run in turn, so that runs
+        # that all need many sessions advance together.
+        for run in a.runs:
+            if run in PACKINGS and not finished(run) and not pack(run):
+                return 1
+        turns = [r for r in a.runs if r not in PACKINGS and not finished(r) and start(r)]
+        while turns:
+            for run in list(turns):
+                if not chunk(run):
+                    return 1
+                if analyse(run):
+                    turns.remove(run)
+        return 0
+    for run in a.runs:
+        if finished(run):
             continue
         if run in PACKINGS:
-            say(f"{run}: start or continue")
-            if call([str(HERE / "run_case.py"), run, "--ranks",
-                     str(a.packing_ranks)]).returncode != 0:
-                say(f"{run}: stopped with an error (see its log.txt); the lane ends")
+            if not pack(run):
                 return 1
             continue
-        time_end = campaign.RUNS_BY_NAME[run].particle.time_end
-
-        def analyse():
-            """The protocol's state at the run's simulated time; True when it is done."""
-            out = call([str(HERE / "analyse_run.py"), run, "--no-frames"])
-            state = json.loads(out.stdout)["row"]["state"] if out.returncode == 0 else "?"
-            say(f"{run}: at {simulated(run):.3f} s, state {state}")
-            if state == "averaged" or simulated(run) >= time_end - 1e-9:
-                # The frames' analyses at once, while the folder is surely there (a
-                # session may find it gone): channelling, radial profiles, what carries
-                # the bed, mixing, and the slip the particles see. `finished` comes
-                # after them: a lane waiting `--after` this run would otherwise start
-                # beside them, one process more than there are cores.
-                for script in ("analyse_run.py", "slip_deficit.py"):
-                    code = call([str(HERE / script), run]).returncode
-                    say(f"{run}: {script} with the frames, exit {code}")
-                done.write_text(f"{state} at {simulated(run):.3f} s\n")
-                return True
-            return False
-
-        # A run continued from an earlier lane is analysed first: it may be done already
-        # (its last chunk ended with the lane, or the protocol changed since).
-        if simulated(run) > 0 and analyse():
+        if not start(run):
             continue
         while True:
-            target = min(simulated(run) + a.chunk, time_end)
-            say(f"{run}: from {simulated(run):.3f} s to {target:.3f} s")
-            if call([str(HERE / "run_case.py"), run, "--time-end", repr(target), "--ranks",
-                     str(a.ranks)]).returncode:
-                say(f"{run}: stopped with an error (see its log.txt); the lane ends")
+            if not chunk(run):
                 return 1
-            if analyse():
+            if analyse(run):
                 break
     return 0
 

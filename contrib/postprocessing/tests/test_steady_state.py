@@ -117,3 +117,91 @@ def test_drift_free_start_refuses_a_bed_that_still_expands():
     assert np.isnan(drift_free_start(t, eps, 0.5, least=3.0, max_change=0.005))
     assert drift_free_start(t, eps, 0.5, least=2.0, max_change=0.005) == pytest.approx(
         7.55, abs=0.06)
+
+
+def test_trend_of_a_line_is_its_slope():
+    """A line v = a + b t: the batch means lie on it, so the fitted slope is b, its
+    standard error vanishes and the change over the window is b (t_end - start)."""
+    from eunoe_post.fluidized_bed import trend
+    t = np.arange(0.0, 9.0 + 1e-9, 1e-3)
+    tr = trend(t, 0.47 + 4e-3 * t, start=2.0)
+    assert tr.slope == pytest.approx(4e-3, rel=1e-9)
+    assert tr.slope_se < 1e-9
+    assert tr.change == pytest.approx(4e-3 * 7.0, rel=1e-9)
+    assert not tr.passes(0.005)  # 0.028 resolved exactly
+    assert trend(t, 0.47 + 5e-4 * t, start=2.0).passes(0.005)  # 0.0035 <= 0.005
+
+
+def correlated_noise(rng, n, dt, tau, sigma):
+    """Stationary AR(1) noise of standard deviation sigma and correlation time tau."""
+    from scipy.signal import lfilter
+    phi = np.exp(-dt / tau)
+    w = rng.normal(0.0, sigma * np.sqrt(1 - phi**2), n)
+    x0 = rng.normal(0.0, sigma)
+    return lfilter([1.0], [1.0, -phi], w, zi=[phi * x0])[0]
+
+
+def test_trend_standard_error_is_calibrated_on_correlated_noise():
+    """Stationary noise with a 0.1 s correlation time (a bed's fluctuation), sampled
+    every 1 ms for 10 s: a raw least-squares fit would see 10^4 independent samples.
+    Fitted to 10 batch means of 1 s, slope / SE follows Student's t with 8 degrees of
+    freedom, so |slope| >= 2 SE in 8.1 % of stationary series (two-sided). Over 400
+    series the count is binomial (sd 1.4 %): it must lie within 4 sd of 8.1 %."""
+    from scipy.stats import t as student
+    from eunoe_post.fluidized_bed import trend
+    rng = np.random.default_rng(20261224)
+    t = np.arange(0.0, 10.0, 1e-3)
+    alarms = 0
+    for _ in range(400):
+        v = 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015)
+        tr = trend(t, v, start=0.0)
+        alarms += abs(tr.slope) >= 2 * tr.slope_se
+    expected = 2 * student.sf(2.0, 8)
+    assert expected == pytest.approx(0.081, abs=0.001)
+    sd = np.sqrt(expected * (1 - expected) / 400)
+    assert abs(alarms / 400 - expected) <= 4 * sd
+
+
+def test_pseudo_steady_start_refuses_a_rise_that_a_u_shaped_height_hides():
+    """alginate-U0.00424's case: the bed height contracts and re-expands (a parabola,
+    whose fitted slope over [2, 9] s is zero), so the height test alone accepts the
+    window from 2 s; the reported voidage rises 0.005 per s until 9 s, resolved above
+    its noise, so the window is refused. Once the rise stops (a plateau to 16 s) the
+    start is where the window's fitted rise falls to 0.005: found on the noise-free
+    series (7.2 s: the ramp's last 1.8 s, diluted by the plateau), and on the noisy one
+    within 0.3 s of it (the noise, 0.002, moves the fitted change by about 0.001)."""
+    from eunoe_post.fluidized_bed import (drift, drift_free_start, pseudo_steady_start,
+                                          trend)
+    rng = np.random.default_rng(7)
+    dt = 1e-2
+    t = np.arange(0.0, 9.0 + 1e-9, dt)
+    eps_h = 0.48 + 5e-4 * (t - 5.5)**2
+    eps = 0.47 + 5e-3 * (t - 2.0) + correlated_noise(rng, len(t), dt, 0.05, 0.002)
+    assert abs(drift(t, eps_h, 2.0)) * 7.0 < 1e-3
+    assert drift_free_start(t, eps_h, 2.0, least=5.0, max_change=0.005) == pytest.approx(2.0)
+    assert np.isnan(pseudo_steady_start(t, eps_h, eps, 2.0, least=5.0, max_change=0.005))
+    # The rise ends at 9 s; the height stays where it was.
+    t2 = np.arange(0.0, 16.0 + 1e-9, dt)
+    eps_h2 = np.full_like(t2, 0.49)
+    ramp = 0.47 + 5e-3 * (np.minimum(t2, 9.0) - 2.0)
+    eps2 = ramp + correlated_noise(rng, len(t2), dt, 0.05, 0.002)
+    grid = np.arange(2.0, 11.0, 0.1)
+    expected = grid[np.argmax([trend(t2, ramp, g).passes(0.005) for g in grid])]
+    assert expected == pytest.approx(7.2, abs=0.01)
+    s = pseudo_steady_start(t2, eps_h2, eps2, 2.0, least=5.0, max_change=0.005)
+    assert abs(s - expected) <= 0.3
+
+
+def test_pseudo_steady_start_accepts_noise_that_resolves_no_trend():
+    """An alumina-like voidage (standard deviation 0.015, 0.3 s correlation) on a steady
+    height: its fitted change over a 4 s window is often beyond 0.005 by chance, but
+    not resolved, so the window from the first allowed start is accepted, as the
+    height-only test accepts it."""
+    from eunoe_post.fluidized_bed import pseudo_steady_start
+    rng = np.random.default_rng(3)
+    dt = 1e-2
+    t = np.arange(0.0, 7.0 + 1e-9, dt)
+    eps = 0.60 + correlated_noise(rng, len(t), dt, 0.3, 0.015)
+    s = pseudo_steady_start(t, np.full_like(t, 0.6), eps, 3.0, least=3.0,
+                            max_change=0.005)
+    assert s == pytest.approx(3.0)

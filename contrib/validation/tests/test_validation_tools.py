@@ -474,3 +474,135 @@ def test_voidage_rmse_takes_the_averaged_standard_runs_only():
     assert r["alumina"]["drag_balance"] == pytest.approx(math.sqrt((0.02**2 + 0.06**2) / 2))
     assert r["alumina"]["rz_k"] == pytest.approx(math.sqrt((0.02**2 + 0.05**2) / 2))
     assert r["alumina"]["rz_k1"] == pytest.approx(math.sqrt((0.01**2 + 0.01**2) / 2))
+
+
+def write_synthetic_run(folder, run, t, height, voidage):
+    """An output folder analyse_run.py reads: the time series (a fully fluid-carried
+    bed at the buoyant weight's pressure drop) and an empty log (no cost)."""
+    out = folder / run.name / f"output-{run.name}"
+    out.mkdir(parents=True, exist_ok=True)
+    pt = run.particle
+    w = pt.buoyant_weight_per_area(campaign.AREA_MESH) * campaign.AREA_MESH
+    with open(out / f"{run.name}_time_series.csv", "w") as f:
+        f.write("time,pressure_drop_Pa,bed_height_m,bed_voidage,buoyant_weight_N,"
+                "fluid_carries_N\n")
+        for k in range(len(t)):
+            f.write(f"{t[k]:.4f},{w / campaign.AREA_MESH:.4f},{height[k]:.7f},"
+                    f"{voidage[k]:.6f},{w:.6f},{w:.6f}\n")
+    (out / "log.txt").write_text("")
+
+
+def test_analyse_run_refuses_a_window_whose_voidage_rises_under_a_u_shaped_height(
+        tmp_path, monkeypatch):
+    """alginate-U0.00424's series in outline: the bed height contracts and re-expands
+    (fitted height drift 0 over 2-9 s), while the pressure-slope voidage rises 0.004 per
+    s, 0.028 over the window. The height test alone averaged it; the protocol keeps it
+    running. The same height with the voidage still (its trend is the noise's, 0.002)
+    is averaged. --no-frames keeps the frames' results of the last summary with the
+    start they came from; --series-from-doc, on a window that the trend test does not
+    move, keeps the last summary's statistics and adds the trend."""
+    import json
+    import shutil
+    import analyse_run
+    run = campaign.RUNS_BY_NAME["alginate-U0.00424"]
+    pt = run.particle
+    root = tmp_path / "root"
+    (root / "doc/validation").mkdir(parents=True)
+    shutil.copy(analyse_run.ROOT / "doc/validation/predictions.csv",
+                root / "doc/validation/predictions.csv")
+    monkeypatch.setattr(analyse_run, "ROOT", root)
+    t = np.arange(0.001, 9.0 + 1e-9, 1e-3)
+    eps_h = 0.48 + 5e-4 * (t - 5.5)**2
+    height = pt.volume / (campaign.AREA_MESH * (1 - eps_h))
+    rng = np.random.default_rng(11)
+    noise = np.convolve(rng.normal(0, 0.002, len(t) + 49), np.ones(50) / np.sqrt(50),
+                        mode="valid")
+    dest = root / "doc/validation" / run.name
+
+    def analyse(voidage, *options):
+        write_synthetic_run(tmp_path / "runs", run, t, height, voidage)
+        assert analyse_run.main([run.name, "--run-dir", str(tmp_path / "runs" / run.name),
+                                 "--no-frames", *options]) == 0
+        return json.loads((dest / "summary_row.json").read_text())
+
+    rising = analyse(0.47 + 4e-3 * t + noise)
+    assert rising["row"]["state"] == "running"
+    assert rising["extra"]["eps_trend_change"] > 0.02
+    from eunoe_post.fluidized_bed import drift_free_start
+    height_only = drift_free_start(t, eps_h, 0.5, pt.average_window, 0.005)
+    assert height_only < 2.0  # the height test alone passes the window
+
+    still = analyse(0.48 + noise)
+    assert still["row"]["state"] == "averaged"
+    assert still["extra"]["average_from_s"] == pytest.approx(height_only)
+
+    # A summary with frames' results, as a run analysed with its frames leaves.
+    still["extra"]["channelling"] = {"ratio": -32.0}
+    still["extra"]["frames_from_s"] = 0.5
+    (dest / "summary_row.json").write_text(json.dumps(still))
+    again = analyse(0.48 + noise)
+    assert again["extra"]["channelling"] == {"ratio": -32.0}
+    assert again["extra"]["frames_from_s"] == pytest.approx(0.5)
+
+    # The committed series, every 10th step: the window holds, the statistics stay.
+    shutil.copy(tmp_path / "runs" / run.name / f"output-{run.name}" /
+                f"{run.name}_time_series.csv", dest / "time_series.csv")
+    again["row"]["eps"] = 0.4812345  # marks the full-resolution statistics
+    (dest / "summary_row.json").write_text(json.dumps(again))
+    shutil.rmtree(tmp_path / "runs")
+    assert analyse_run.main([run.name, "--series-from-doc"]) == 0
+    kept = json.loads((dest / "summary_row.json").read_text())
+    assert kept["row"]["eps"] == 0.4812345
+    assert abs(kept["extra"]["eps_trend_change"]) < 0.005
+    assert kept["extra"]["channelling"] == {"ratio": -32.0}
+
+
+def test_run_lane_rotate_packs_first_then_gives_each_run_a_chunk_in_turn(
+        tmp_path, monkeypatch):
+    """--rotate: the packing runs to its end first; then the coupled runs take one chunk
+    each in turn, each continuing from its own simulated time, and a run leaves the
+    rotation once the protocol says averaged (its frames analysed and `finished`
+    written), while the other goes on."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    runs = ["alginate-U0.0106", "alginate-U0.00424"]
+    reached = {"alginate-U0.0106": 11.9, "alginate-U0.00424": 9.0}
+    answers = {"alginate-U0.0106": ["running", "running", "averaged"],
+               "alginate-U0.00424": ["running", "running", "running", "averaged"]}
+    calls = []
+
+    def write_series(run):
+        out = tmp_path / run / f"output-{run}"
+        out.mkdir(parents=True, exist_ok=True)
+        (out / f"{run}_time_series.csv").write_text(
+            f"time,pressure_drop_Pa\n{reached[run]},43\n")
+
+    class Answer:
+        returncode = 0
+        stdout = ""
+
+    def fake_run(args, **kwargs):
+        call = [Path(x).name for x in args[1:2]] + list(args[2:])
+        calls.append(call)
+        answer = Answer()
+        if call[0] == "run_case.py" and "--time-end" in call:
+            reached[call[1]] = float(call[3])
+            write_series(call[1])
+        if call[0] == "analyse_run.py" and "--no-frames" in call:
+            answer.stdout = f'{{"row": {{"state": "{answers[call[1]].pop(0)}"}}}}'
+        return answer
+
+    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    for run in runs:
+        write_series(run)
+    assert run_lane.main(["--rotate", "--chunk", "1", "--ranks", "2", "packing-alginate",
+                          *runs]) == 0
+    chunks = [(c[1], c[3]) for c in calls if c[0] == "run_case.py" and "--time-end" in c]
+    assert calls[0] == ["run_case.py", "packing-alginate", "--ranks", "1"]
+    # Each continued run is analysed first (running), then the chunks alternate.
+    assert chunks == [("alginate-U0.0106", "12.9"), ("alginate-U0.00424", "10.0"),
+                      ("alginate-U0.0106", "13.9"), ("alginate-U0.00424", "11.0"),
+                      ("alginate-U0.00424", "12.0")]
+    for run in runs:
+        assert (tmp_path / run / "finished").read_text().startswith("averaged")
+    assert calls.count(["analyse_run.py", "alginate-U0.0106"]) == 1  # the frames, once

@@ -99,6 +99,19 @@ def drift(times: np.ndarray, values: np.ndarray, start: float) -> float:
     return float(np.polyfit(times[sel], values[sel], 1)[0])
 
 
+def _earliest_start(times: np.ndarray, first: float, least: float, step: float,
+                    accept) -> float:
+    """The earliest s = first + k step whose window [s, t_end] lasts at least ``least``
+    seconds and for which ``accept(s)`` holds; NaN where none does."""
+    t_end = float(times[-1])
+    s = float(first)
+    while t_end - s >= least - 1e-9:
+        if accept(s):
+            return s
+        s += step
+    return float("nan")
+
+
 def drift_free_start(times: np.ndarray, values: np.ndarray, first: float, least: float,
                      max_change: float, step: float = 0.1) -> float:
     """The earliest start s >= ``first`` whose window [s, t_end] lasts at least ``least``
@@ -117,10 +130,85 @@ def drift_free_start(times: np.ndarray, values: np.ndarray, first: float, least:
     if len(times) < 2:
         return float("nan")
     t_end = float(times[-1])
-    s = float(first)
-    while t_end - s >= least - 1e-9:
+
+    def small(s):
         d = drift(times, values, s)
-        if np.isfinite(d) and abs(d) * (t_end - s) <= max_change:
-            return s
-        s += step
-    return float("nan")
+        return bool(np.isfinite(d) and abs(d) * (t_end - s) <= max_change)
+
+    return _earliest_start(times, first, least, step, small)
+
+
+@dataclass
+class Trend:
+    slope: float     # per second: the line fitted to the batch means
+    slope_se: float  # its standard error, from the batch means' scatter about the line
+    duration: float  # s: the window, start to the last sample
+
+    @property
+    def change(self) -> float:
+        """What the fitted line moves the value by over the window."""
+        return self.slope * self.duration
+
+    def passes(self, max_change: float, n_se: float = 2.0) -> bool:
+        """No trend beyond ``max_change`` that the noise resolves: the fitted change is
+        at most ``max_change``, or the slope lies within ``n_se`` standard errors of 0."""
+        if not (np.isfinite(self.slope) and np.isfinite(self.slope_se)):
+            return False
+        return abs(self.change) <= max_change or abs(self.slope) < n_se * self.slope_se
+
+
+def trend(times: np.ndarray, values: np.ndarray, start: float,
+          n_batches: int = 10) -> Trend:
+    """The linear trend of ``values`` for t >= start, fitted to ``n_batches`` batch means
+    (as in ``batch_means``), with the slope's standard error from the residuals (n - 2
+    degrees of freedom).
+
+    Why batch means: a raw least-squares fit treats every output step as independent,
+    so its standard error is far too small for a bed whose fluctuations last many steps;
+    batches longer than the correlation time give nearly independent points."""
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    sel = (times >= start - 1e-12) & np.isfinite(values)
+    t, v = times[sel], values[sel]
+    nan = float("nan")
+    if len(t) < 2 * n_batches or n_batches < 3:
+        return Trend(nan, nan, float(t[-1] - start) if len(t) else nan)
+    parts = np.array_split(np.arange(len(t)), n_batches)
+    bt = np.array([np.mean(t[i]) for i in parts])
+    bv = np.array([np.mean(v[i]) for i in parts])
+    slope, intercept = np.polyfit(bt, bv, 1)
+    residual = bv - (slope * bt + intercept)
+    se = np.sqrt(np.sum(residual**2) / (n_batches - 2) / np.sum((bt - np.mean(bt))**2))
+    return Trend(float(slope), float(se), float(t[-1] - start))
+
+
+def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
+                        values: np.ndarray, first: float, least: float,
+                        max_change: float, step: float = 0.1, n_se: float = 2.0,
+                        n_batches: int = 10) -> float:
+    """The earliest start s >= ``first`` (in ``step`` increments) whose window [s, t_end]
+    lasts at least ``least`` seconds and on which both
+    - ``height_values`` (the voidage from the bed height: smooth) drift by at most
+      ``max_change`` (``drift_free_start``'s test), and
+    - ``values`` (the voidage as reported: the pressure slope, noisy) show no trend
+      beyond ``max_change`` that their noise resolves (``Trend.passes``).
+    NaN where no start qualifies.
+
+    Why both: the bed height is the mean particle height doubled, exact only for a
+    uniform bed. A bed that contracts and then re-expands (a U-shaped height) fits a
+    small height drift while the reported voidage still rises through the window."""
+    times = np.asarray(times, dtype=float)
+    height_values = np.asarray(height_values, dtype=float)
+    values = np.asarray(values, dtype=float)
+    ok = np.isfinite(height_values)
+    if ok.sum() < 2:
+        return float("nan")
+    t_end = float(times[ok][-1])
+
+    def steady(s):
+        d = drift(times[ok], height_values[ok], s)
+        if not (np.isfinite(d) and abs(d) * (t_end - s) <= max_change):
+            return False
+        return trend(times, values, s, n_batches).passes(max_change, n_se)
+
+    return _earliest_start(times[ok], first, least, step, steady)
