@@ -606,3 +606,18 @@ def test_run_lane_rotate_packs_first_then_gives_each_run_a_chunk_in_turn(
     for run in runs:
         assert (tmp_path / run / "finished").read_text().startswith("averaged")
     assert calls.count(["analyse_run.py", "alginate-U0.0106"]) == 1  # the frames, once
+
+
+def test_axial_voidage_of_a_lattice_is_its_packing_fraction():
+    """Particles on a cubic lattice of spacing a fill pi d^3 / (6 a^3) of the space:
+    with the lattice's section equal to the area, every slab holding whole lattice
+    layers has that voidage's complement; the slab above the top layer is empty."""
+    from axial_voidage import slab_voidage
+    a, d, layers = 0.005, 0.004, 40  # 0.2 m of lattice: 8 slabs of 0.025 m
+    n = 10  # 10 x 10 per layer: the section 0.05 m square
+    xs = np.repeat(-0.45 + a * (np.arange(layers) + 0.5), n * n)
+    centre, eps = slab_voidage(xs, np.full(len(xs), d), -0.45, 0.025, 10, (n * a)**2)
+    assert centre[0] == pytest.approx(0.0125)
+    expected = 1 - math.pi * d**3 / (6 * a**3)
+    assert eps[:8] == pytest.approx(np.full(8, expected), rel=1e-12)
+    assert eps[8:] == pytest.approx([1.0, 1.0])
