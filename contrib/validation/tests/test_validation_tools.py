@@ -621,3 +621,20 @@ def test_axial_voidage_of_a_lattice_is_its_packing_fraction():
     expected = 1 - math.pi * d**3 / (6 * a**3)
     assert eps[:8] == pytest.approx(np.full(8, expected), rel=1e-12)
     assert eps[8:] == pytest.approx([1.0, 1.0])
+
+
+def test_bottom_layer_counts_the_solids_the_field_puts_below_the_distributor():
+    """A column of cells 1 cm high and 1 cm2 in section, the distributor at a cell face:
+    the field's solids below it are sum (1 - eps) V of the cells below; each layer above
+    compares the field's voidage with that of the particles whose centres lie in it."""
+    from bottom_layer import layer_voidages
+    h, area = 0.01, 1e-4
+    xc = -0.45 + h * (np.arange(-3, 5) + 0.5)  # 3 cells below the distributor, 5 above
+    eps = np.array([1.0, 0.99, 0.9, 0.7, 0.6, 0.6, 0.6, 0.6])
+    vol = np.full(len(xc), area * h)
+    vp = np.full(2, 0.2 * area * h)  # two particles of 0.2 cell volume each
+    xp = np.array([-0.45 + 0.2 * h, -0.45 + 1.5 * h])  # one in each of the lowest layers
+    below, fluid, particles = layer_voidages(xc, eps, vol, xp, vp, -0.45, h, 2)
+    assert below == pytest.approx((0.01 + 0.1) * area * h)
+    assert fluid == pytest.approx([0.7, 0.6])
+    assert particles == pytest.approx([0.8, 0.8])
