@@ -188,7 +188,8 @@ def main():
                   f"{t['richardson_zaki']}, both against experiment)")
     # The table of doc/validation.md (printed; the document adds the discussion).
     print("| run | state | averaged (s) | dp (Pa) +- SEM | dp / weight | fluid carries "
-          "| eps +- SEM | drift (1/s) | eps trend over the window | eps - drag balance | eps - RZ (k) | eps - RZ (k=1) "
+          "| eps +- SEM | drift (1/s) | eps trend over the window | eps - drag balance "
+          "| eps - RZ (k) | eps - RZ (k=1) "
           "| channelling (outer/core u) | core-s per s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for run in campaign.RUNS:
