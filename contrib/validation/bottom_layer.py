@@ -68,7 +68,10 @@ def main(argv=None):
     p.add_argument("--frames", type=int, default=8)
     a = p.parse_args(argv)
     dest = ROOT / "doc/validation/bottom_layer.csv"
-    rows = {r["run"]: r for r in csv.DictReader(open(dest))} if dest.exists() else {}
+    rows = {}
+    if dest.exists():
+        with open(dest) as f:
+            rows = {r["run"]: r for r in csv.DictReader(f)}
     for name in a.runs:
         out = RUNS_HOME / name / f"output-{name}"
         summary = json.loads((ROOT / "doc/validation" / name / "summary_row.json")
@@ -107,7 +110,8 @@ def main(argv=None):
             share.append(below / float(np.sum(vp)))
             f0.append(fl[0]), p0.append(pl[0]), f1.append(fl[1]), p1.append(pl[1])
         series = ROOT / "doc/validation" / name / "time_series.csv"
-        ts = list(csv.DictReader(open(series)))
+        with open(series) as f:
+            ts = list(csv.DictReader(f))
         sel = [r for r in ts if float(r["time"]) >= start - 1e-9]
         d_share = np.mean([float(r["distributor_carries_N"]) / float(r["buoyant_weight_N"])
                            for r in sel])

@@ -112,6 +112,13 @@ def _earliest_start(times: np.ndarray, first: float, least: float, step: float,
     return float("nan")
 
 
+def _drift_within(times, values, s, t_end, max_change) -> bool:
+    """Whether the fitted drift from ``s`` moves ``values`` by at most ``max_change``
+    over [s, t_end]."""
+    d = drift(times, values, s)
+    return bool(np.isfinite(d) and abs(d) * (t_end - s) <= max_change)
+
+
 def drift_free_start(times: np.ndarray, values: np.ndarray, first: float, least: float,
                      max_change: float, step: float = 0.1) -> float:
     """The earliest start s >= ``first`` whose window [s, t_end] lasts at least ``least``
@@ -130,12 +137,8 @@ def drift_free_start(times: np.ndarray, values: np.ndarray, first: float, least:
     if len(times) < 2:
         return float("nan")
     t_end = float(times[-1])
-
-    def small(s):
-        d = drift(times, values, s)
-        return bool(np.isfinite(d) and abs(d) * (t_end - s) <= max_change)
-
-    return _earliest_start(times, first, least, step, small)
+    return _earliest_start(times, first, least, step,
+                           lambda s: _drift_within(times, values, s, t_end, max_change))
 
 
 @dataclass
@@ -206,9 +209,7 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
     t_end = float(times[ok][-1])
 
     def steady(s):
-        d = drift(times[ok], height_values[ok], s)
-        if not (np.isfinite(d) and abs(d) * (t_end - s) <= max_change):
-            return False
-        return trend(times, values, s, n_batches).passes(max_change, n_se)
+        return (_drift_within(times[ok], height_values[ok], s, t_end, max_change)
+                and trend(times, values, s, n_batches).passes(max_change, n_se))
 
     return _earliest_start(times[ok], first, least, step, steady)
