@@ -53,6 +53,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import campaign  # noqa: E402
+from campaign import write_atomically  # noqa: E402
 
 ROOT = HERE.parent.parent
 sys.path.insert(0, str(ROOT / "contrib/postprocessing/src"))
@@ -108,15 +109,6 @@ def write_series(f, s):
     w.writerow(keys)
     for i in range(0, len(s["time"]), 10):
         w.writerow([f"{s[k][i]:.6g}" for k in keys])
-
-
-def write_atomically(path, write):
-    """Write through a temporary file renamed over ``path``: an interrupted analysis
-    leaves the last complete file."""
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w") as f:
-        write(f)
-    tmp.replace(path)
 
 
 def cost(log):

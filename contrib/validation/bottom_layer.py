@@ -126,13 +126,12 @@ def main(argv=None):
                       "fluid_carries_above": f"{np.mean(ca):.4f}",
                       "distributor_share": f"{d_share:.4f}"}
         print(rows[name])
-    tmp = dest.with_name(dest.name + ".tmp")
-    with open(tmp, "w") as f:
+    def write(f):
         w = csv.DictWriter(f, COLUMNS, lineterminator="\n")
         w.writeheader()
         for r in sorted(rows.values(), key=lambda r: r["run"]):
             w.writerow(r)
-    tmp.replace(dest)
+    campaign.write_atomically(dest, write)
     return 0
 
 

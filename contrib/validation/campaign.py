@@ -81,6 +81,15 @@ class Run:
         return "packing-" + self.particle.name
 
 
+def write_atomically(path, write):
+    """Write through a temporary file renamed over ``path`` (a pathlib.Path): an
+    interrupted script leaves the last complete file, never half of one."""
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as f:
+        write(f)
+    tmp.replace(path)
+
+
 def flow_rate_to_velocity(q_l_min):
     return q_l_min / 60e3 / AREA_CIRCLE
 

@@ -623,6 +623,31 @@ def test_axial_voidage_of_a_lattice_is_its_packing_fraction():
     assert eps[8:] == pytest.approx([1.0, 1.0])
 
 
+def test_ring_voidage_gives_each_equal_area_ring_its_own_particles():
+    """Three equal-area rings of a square section 0.1 m wide (the outer ring is the
+    square less the circle holding 2/3 of it): particles placed at known radii in one
+    slab fill each ring's volume, area / 3 x slab, to the share put there, and each
+    ring's mean axial velocity is its own particles'. The slab above is empty (nan)."""
+    from axial_voidage import ring_slab_voidage
+    area, slab, d = 0.01, 0.02, 0.002
+    vp = math.pi * d**3 / 6
+    ring_volume = area / 3 * slab
+    # solid fractions of about 0.3, 0.15 and 0.03 of each ring's volume
+    counts = [round(f * ring_volume / vp) for f in [0.3, 0.15, 0.03]]
+    r_circle = [math.sqrt(k / 3 * area / math.pi) for k in range(3)]
+    radii = [0.5 * (r_circle[0] + r_circle[1]), 0.5 * (r_circle[1] + r_circle[2]),
+             0.048]  # the last beyond the 2/3 circle (0.046 m), inside the square
+    r = np.concatenate([np.full(n, ri) for n, ri in zip(counts, radii)])
+    vx = np.concatenate([np.full(n, u) for n, u in zip(counts, [-0.02, 0.0, 0.03])])
+    x = np.full(len(r), -0.45 + 0.5 * slab)
+    eps, v = ring_slab_voidage(x, r, np.full(len(r), d), vx, -0.45, slab, 2, area, 3)
+    assert eps.shape == (2, 3)
+    assert eps[0] == pytest.approx([1 - n * vp / ring_volume for n in counts], rel=1e-12)
+    assert eps[0] == pytest.approx([0.7, 0.85, 0.97], abs=2e-3)
+    assert v[0] == pytest.approx([-0.02, 0.0, 0.03])
+    assert eps[1] == pytest.approx([1.0, 1.0, 1.0]) and np.all(np.isnan(v[1]))
+
+
 def test_bottom_layer_counts_the_solids_the_field_puts_below_the_distributor():
     """A column of cells 1 cm high and 1 cm2 in section, the distributor at a cell face:
     the field's solids below it are sum (1 - eps) V of the cells below; each layer above
