@@ -205,3 +205,55 @@ def test_pseudo_steady_start_accepts_noise_that_resolves_no_trend():
     s = pseudo_steady_start(t, np.full_like(t, 0.6), eps, 3.0, least=3.0,
                             max_change=0.005)
     assert s == pytest.approx(3.0)
+
+
+def test_mean_shift_standard_error_is_calibrated_on_correlated_noise():
+    """The same stationary noise as the trend's calibration (0.1 s correlation, 10 s):
+    the first 3 s against the last 5 s, the error from the last 5 s's 10 batch means of
+    0.5 s. The difference reaches 3 SE in about 2 P(t_9 > 3) = 1.5 % of the series (9
+    degrees of freedom). Over 400 series the count must lie within 4 binomial sd of
+    it."""
+    from scipy.stats import t as student
+    from eunoe_post.fluidized_bed import mean_shift
+    rng = np.random.default_rng(20261224)
+    t = np.arange(0.0, 10.0, 1e-3)
+    alarms = 0
+    for _ in range(400):
+        v = 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015)
+        m = mean_shift(t, v, start=0.0)
+        alarms += abs(m.difference) >= 3 * m.se
+    expected = 2 * student.sf(3.0, 9)
+    assert expected == pytest.approx(0.015, abs=0.001)
+    sd = np.sqrt(expected * (1 - expected) / 400)
+    assert abs(alarms / 400 - expected) <= 4 * sd
+
+
+def test_pseudo_steady_start_refuses_a_wave_that_ends_inside_the_window():
+    """alginate-U0.00424's case at 13 s, its voidage's 0.5 s means as knots: it falls
+    from 0.503 to 0.460 by 3.75 s and comes back to 0.498 by 8.25 s (a V), then stays;
+    the height does not drift. The line fitted to 10 batch means over the window
+    0.5-13 s rises about 0.02, but the V's residuals make that 1.7 SE, so the trend test
+    passes it. The window's first 30 % and its last half differ by 0.016, many times
+    the end's noise: the window from 0.5 s is refused. The start found is where the V
+    has left the window's first 30 % (that part's mean within 0.005 of the end's): on
+    the noise-free series after the trough, and on the noisy one within 0.5 s of it."""
+    from eunoe_post.fluidized_bed import mean_shift, pseudo_steady_start, trend
+    rng = np.random.default_rng(11)
+    dt = 1e-2
+    knots = (np.array([0.0, 0.75, 1.25, 1.75, 2.25, 2.75, 3.25, 3.75, 4.25, 4.75, 5.25,
+                       5.75, 6.25, 6.75, 7.25, 7.75, 8.25, 100.0]),
+             np.array([0.5028, 0.5028, 0.4998, 0.4921, 0.4824, 0.4716, 0.4643, 0.4596,
+                       0.4603, 0.4661, 0.4705, 0.4762, 0.4834, 0.4871, 0.4928, 0.4963,
+                       0.4978, 0.4985]))
+    t = np.arange(0.0, 13.0 + 1e-9, dt)
+    clean = np.interp(t, *knots)
+    eps = clean + correlated_noise(rng, len(t), dt, 0.05, 0.002)
+    flat = np.full_like(t, 0.49)
+    assert trend(t, eps, 0.5).passes(0.005)
+    m = mean_shift(t, eps, 0.5)
+    assert m.difference == pytest.approx(-0.016, abs=0.002)
+    assert abs(m.difference) > 5 * m.se and not m.passes(0.005)
+    expected = pseudo_steady_start(t, flat, clean, 0.5, least=5.0, max_change=0.005)
+    assert 3.75 < expected < 8.0
+    s = pseudo_steady_start(t, flat, eps, 0.5, least=5.0, max_change=0.005)
+    assert s == pytest.approx(expected, abs=0.5)

@@ -185,6 +185,58 @@ def trend(times: np.ndarray, values: np.ndarray, start: float,
     return Trend(float(slope), float(se), float(t[-1] - start))
 
 
+@dataclass
+class MeanShift:
+    difference: float  # the mean over the window's first part less that over its last
+    se: float          # its standard error if the window were stationary
+
+    def passes(self, max_change: float, n_se: float = 3.0) -> bool:
+        """The two parts agree: their means differ by at most ``max_change``, or by
+        less than ``n_se`` standard errors."""
+        if not (np.isfinite(self.difference) and np.isfinite(self.se)):
+            return False
+        return abs(self.difference) <= max_change or abs(self.difference) < n_se * self.se
+
+
+def mean_shift(times: np.ndarray, values: np.ndarray, start: float,
+               first_fraction: float = 0.3, last_fraction: float = 0.5,
+               n_batches: int = 10) -> MeanShift:
+    """The mean of ``values`` over the first ``first_fraction`` of the window
+    [start, t_end] against that over its last ``last_fraction`` (Geweke's comparison of
+    a chain's beginning with its end), with the standard error the difference would
+    have if the window were stationary: the noise is taken from the last part alone,
+    from ``n_batches`` batch means, and scaled to each part's length (the variance of a
+    mean over a time much longer than the correlation time goes as 1 / its length).
+
+    Why: a transient that ends inside the window, a voidage that falls and comes back (a
+    V), fits a line of small slope whose residuals inflate its standard error, so
+    ``trend`` passes it. The window's beginning then holds the transient and its end
+    does not: their means differ. The noise comes from the end alone because the
+    transient inflates any estimate that includes the beginning (with each part's own
+    scatter, alginate-U0.00424's V was 2.1 SE; with the end's, 11). The first part is
+    30 % rather than Geweke's 10 % so that a transient ending anywhere in the window's
+    first third is seen. ``passes`` defaults to 3 SE: where the window is short against
+    the noise's correlation time (an alumina window of 4 s, 0.3 s correlation) the
+    batch means are correlated and the error is too small; stationary noise alarmed
+    in 35 % of such windows at 2 SE."""
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    sel = (times >= start - 1e-12) & np.isfinite(values)
+    t, v = times[sel], values[sel]
+    nan = float("nan")
+    if len(t) < 2 * n_batches or n_batches < 2:
+        return MeanShift(nan, nan)
+    duration = t[-1] - start
+    first = v[t <= start + first_fraction * duration]
+    last = v[t >= t[-1] - last_fraction * duration]
+    if len(first) == 0 or len(last) < 2 * n_batches:
+        return MeanShift(nan, nan)
+    means = np.array([np.mean(last[i]) for i in np.array_split(np.arange(len(last)), n_batches)])
+    batch_var = float(np.var(means, ddof=1))  # of a mean over last_fraction / n_batches
+    se = np.sqrt(batch_var * (last_fraction / n_batches / first_fraction + 1 / n_batches))
+    return MeanShift(float(np.mean(first) - np.mean(last)), float(se))
+
+
 def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
                         values: np.ndarray, first: float, least: float,
                         max_change: float, step: float = 0.1, n_se: float = 2.0,
@@ -194,12 +246,17 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
     - ``height_values`` (the voidage from the bed height: smooth) drift by at most
       ``max_change`` (``drift_free_start``'s test), and
     - ``values`` (the voidage as reported: the pressure slope, noisy) show no trend
-      beyond ``max_change`` that their noise resolves (``Trend.passes``).
+      beyond ``max_change`` that their noise resolves (``Trend.passes``), and
+    - the window's first 30 % and last 50 % of ``values`` agree within ``max_change``
+      or 3 standard errors of the end's noise (``MeanShift.passes``).
     NaN where no start qualifies.
 
-    Why both: the bed height is the mean particle height doubled, exact only for a
+    Why all three: the bed height is the mean particle height doubled, exact only for a
     uniform bed. A bed that contracts and then re-expands (a U-shaped height) fits a
-    small height drift while the reported voidage still rises through the window."""
+    small height drift while the reported voidage still rises through the window. And a
+    voidage that falls and comes back early in the window (alginate-U0.00424's wave of
+    compaction, 0.500 to 0.461 and back by 8 s of a 0.5-13 s window) fits a line whose
+    residuals hide it; its beginning and end differ."""
     times = np.asarray(times, dtype=float)
     height_values = np.asarray(height_values, dtype=float)
     values = np.asarray(values, dtype=float)
@@ -210,6 +267,7 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
 
     def steady(s):
         return (_drift_within(times[ok], height_values[ok], s, t_end, max_change)
-                and trend(times, values, s, n_batches).passes(max_change, n_se))
+                and trend(times, values, s, n_batches).passes(max_change, n_se)
+                and mean_shift(times, values, s).passes(max_change))
 
     return _earliest_start(times[ok], first, least, step, steady)
