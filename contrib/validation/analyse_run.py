@@ -22,11 +22,15 @@ Issue 20's protocol:
   window to the end lasts at least the particle's averaging window, whose drift moves
   the voidage from the bed height by at most 0.005, and on which the reported voidage
   (the pressure slope) shows no trend beyond 0.005 that its noise resolves (the line
-  fitted to 10 batch means, |change| <= 0.005 or |slope| < 2 SE: `pseudo_steady_start`).
+  fitted to 10 batch means, |change| <= 0.005 or |slope| < 2 SE), and whose reported
+  voidage has the same mean over the window's first 30 % as over its last half (within
+  0.005, or within 3 SE of the last half's noise: `pseudo_steady_start`).
   A noisy voidage enters its band while the bed still contracts, and a window that keeps
   the contraction never passes. The second test is the eleventh session's: the alginate
   beds' heights went U-shaped (contraction, then re-expansion), which fits a small
-  height drift while the pressure-slope voidage still rose through the window;
+  height drift while the pressure-slope voidage still rose through the window. The
+  third is the twelfth session's: alginate-U0.00424's voidage fell and came back inside
+  a window of 0.5-13 s (a V), which fits a line within its residuals;
 - `state`: "averaged" once such a window exists, both now and on the series cut
   `CONFIRM_S` (1 s) shorter (one lucky fit does not end a run); else "running", with the
   statistics from the entry on;
@@ -259,8 +263,9 @@ def main(argv=None):
     # The averaging window: the earliest start from the thesis's entry on whose window
     # to the end is at least the particle's averaging time, whose height voidage drifts
     # by at most MAX_DRIFT_EPS (the noisy pressure-slope voidage enters its band while
-    # the bed still contracts) and whose pressure-slope voidage shows no resolved trend
-    # beyond it (a U-shaped height hides one). The same search on the series one
+    # the bed still contracts), whose pressure-slope voidage shows no resolved trend
+    # beyond it (a U-shaped height hides one), and whose beginning and end agree (a V
+    # inside the window fits a line). The same search on the series one
     # confirmation interval shorter must succeed too, so that one lucky fit does not
     # end a run.
     eps = s["bed_voidage"]
