@@ -147,19 +147,29 @@ def test_trend_standard_error_is_calibrated_on_correlated_noise():
     Fitted to 10 batch means of 1 s, slope / SE follows Student's t with 8 degrees of
     freedom, so |slope| >= 2 SE in 8.1 % of stationary series (two-sided). Over 400
     series the count is binomial (sd 1.4 %): it must lie within 4 sd of 8.1 %."""
-    from scipy.stats import t as student
     from eunoe_post.fluidized_bed import trend
+
+    def slope_over_se(t, v):
+        tr = trend(t, v, start=0.0)
+        return tr.slope / tr.slope_se
+
+    assert_alarm_rate(slope_over_se, n_se=2.0, dof=8, nominal=0.081)
+
+
+def assert_alarm_rate(ratio, n_se, dof, nominal, n_series=400):
+    """|``ratio(t, v)``| >= ``n_se`` on ``n_series`` stationary AR(1) series (0.1 s
+    correlation, standard deviation 0.015, 10 s sampled every 1 ms) in a fraction within
+    4 binomial standard deviations of Student's two-sided 2 P(t_dof > n_se), which is
+    ``nominal`` to 0.001."""
+    from scipy.stats import t as student
+    expected = 2 * student.sf(n_se, dof)
+    assert expected == pytest.approx(nominal, abs=0.001)
     rng = np.random.default_rng(20261224)
     t = np.arange(0.0, 10.0, 1e-3)
-    alarms = 0
-    for _ in range(400):
-        v = 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015)
-        tr = trend(t, v, start=0.0)
-        alarms += abs(tr.slope) >= 2 * tr.slope_se
-    expected = 2 * student.sf(2.0, 8)
-    assert expected == pytest.approx(0.081, abs=0.001)
-    sd = np.sqrt(expected * (1 - expected) / 400)
-    assert abs(alarms / 400 - expected) <= 4 * sd
+    alarms = sum(abs(ratio(t, 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015))) >= n_se
+                 for _ in range(n_series))
+    sd = np.sqrt(expected * (1 - expected) / n_series)
+    assert abs(alarms / n_series - expected) <= 4 * sd
 
 
 def test_pseudo_steady_start_refuses_a_rise_that_a_u_shaped_height_hides():
@@ -213,19 +223,13 @@ def test_mean_shift_standard_error_is_calibrated_on_correlated_noise():
     0.5 s. The difference reaches 3 SE in about 2 P(t_9 > 3) = 1.5 % of the series (9
     degrees of freedom). Over 400 series the count must lie within 4 binomial sd of
     it."""
-    from scipy.stats import t as student
     from eunoe_post.fluidized_bed import mean_shift
-    rng = np.random.default_rng(20261224)
-    t = np.arange(0.0, 10.0, 1e-3)
-    alarms = 0
-    for _ in range(400):
-        v = 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015)
+
+    def difference_over_se(t, v):
         m = mean_shift(t, v, start=0.0)
-        alarms += abs(m.difference) >= 3 * m.se
-    expected = 2 * student.sf(3.0, 9)
-    assert expected == pytest.approx(0.015, abs=0.001)
-    sd = np.sqrt(expected * (1 - expected) / 400)
-    assert abs(alarms / 400 - expected) <= 4 * sd
+        return m.difference / m.se
+
+    assert_alarm_rate(difference_over_se, n_se=3.0, dof=9, nominal=0.015)
 
 
 def test_pseudo_steady_start_refuses_a_wave_that_ends_inside_the_window():

@@ -141,6 +141,14 @@ def drift_free_start(times: np.ndarray, values: np.ndarray, first: float, least:
                            lambda s: _drift_within(times, values, s, t_end, max_change))
 
 
+def _window(times, values, start):
+    """The samples of ``values`` (and their times) from ``start`` on, where finite."""
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    sel = (times >= start - 1e-12) & np.isfinite(values)
+    return times[sel], values[sel]
+
+
 @dataclass
 class Trend:
     slope: float     # per second: the line fitted to the batch means
@@ -169,10 +177,7 @@ def trend(times: np.ndarray, values: np.ndarray, start: float,
     Why batch means: a raw least-squares fit treats every output step as independent,
     so its standard error is far too small for a bed whose fluctuations last many steps;
     batches longer than the correlation time give nearly independent points."""
-    times = np.asarray(times, dtype=float)
-    values = np.asarray(values, dtype=float)
-    sel = (times >= start - 1e-12) & np.isfinite(values)
-    t, v = times[sel], values[sel]
+    t, v = _window(times, values, start)
     nan = float("nan")
     if len(t) < 2 * n_batches or n_batches < 3:
         return Trend(nan, nan, float(t[-1] - start) if len(t) else nan)
@@ -219,10 +224,7 @@ def mean_shift(times: np.ndarray, values: np.ndarray, start: float,
     the noise's correlation time (an alumina window of 4 s, 0.3 s correlation) the
     batch means are correlated and the error is too small; stationary noise alarmed
     in 35 % of such windows at 2 SE."""
-    times = np.asarray(times, dtype=float)
-    values = np.asarray(values, dtype=float)
-    sel = (times >= start - 1e-12) & np.isfinite(values)
-    t, v = times[sel], values[sel]
+    t, v = _window(times, values, start)
     nan = float("nan")
     if len(t) < 2 * n_batches or n_batches < 2:
         return MeanShift(nan, nan)
