@@ -29,6 +29,11 @@ other, on 1 rank each, and moves on when a run is done.
   turn, until each is done: runs that all need many sessions (the alginate runs, about
   20 simulated s each as in the thesis) then advance together, and each stop finds all
   of them further on.
+- `--time-end T` lets the coupled runs go on past their file's time end (Table 6.4's
+  20 s alumina, 35 s alginate), to T: issue 20 asks for every run's pseudo-steady
+  state however long it takes, and an alginate bed rearranges on the time scale of its
+  height over U, 39-64 s (doc/validation.md, "Why the alginate beds still move"). A run
+  is then done once it is `averaged` or reaches T.
 
 The lane's log is $HOME/eunoe-runs/lane-<first run>.log.
 """
@@ -72,8 +77,12 @@ def main(argv=None):
                    "run (repeatable: every one of them)")
     p.add_argument("--rotate", action="store_true",
                    help="the packings first, then one chunk of each coupled run in turn")
+    p.add_argument("--time-end", type=float, default=None,
+                   help="s: the coupled runs' last time, in place of their file's")
     p.add_argument("--poll", type=float, default=60.0, help=argparse.SUPPRESS)
     a = p.parse_args(argv)
+    if a.time_end is not None and not a.time_end > 0:
+        p.error(f"--time-end must be positive (got {a.time_end})")
     RUNS_HOME.mkdir(parents=True, exist_ok=True)
     log = open(RUNS_HOME / f"lane-{a.runs[0]}.log", "a")
 
@@ -93,6 +102,11 @@ def main(argv=None):
         while not (RUNS_HOME / other / "finished").exists():
             time.sleep(a.poll)
         say(f"{other} has finished")
+    def time_end(run):
+        if a.time_end is not None:
+            return a.time_end
+        return campaign.RUNS_BY_NAME[run].particle.time_end
+
     def finished(run):
         if (RUNS_HOME / run / "finished").exists():
             say(f"{run}: finished, skipped")
@@ -101,11 +115,10 @@ def main(argv=None):
 
     def analyse(run):
         """The protocol's state at the run's simulated time; True when it is done."""
-        time_end = campaign.RUNS_BY_NAME[run].particle.time_end
         out = call([str(HERE / "analyse_run.py"), run, "--no-frames"])
         state = json.loads(out.stdout)["row"]["state"] if out.returncode == 0 else "?"
         say(f"{run}: at {simulated(run):.3f} s, state {state}")
-        if state == "averaged" or simulated(run) >= time_end - 1e-9:
+        if state == "averaged" or simulated(run) >= time_end(run) - 1e-9:
             # The frames' analyses at once, while the folder is surely there (a session
             # may find it gone): channelling, radial profiles, what carries the bed,
             # mixing, and the slip the particles see. `finished` comes after them: a
@@ -121,8 +134,7 @@ def main(argv=None):
 
     def chunk(run):
         """One chunk of the run; False when it stopped with an error."""
-        time_end = campaign.RUNS_BY_NAME[run].particle.time_end
-        target = min(simulated(run) + a.chunk, time_end)
+        target = min(simulated(run) + a.chunk, time_end(run))
         say(f"{run}: from {simulated(run):.3f} s to {target:.3f} s")
         if call([str(HERE / "run_case.py"), run, "--time-end", repr(target), "--ranks",
                  str(a.ranks)]).returncode:

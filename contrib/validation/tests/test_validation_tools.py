@@ -266,6 +266,45 @@ def test_run_lane_runs_its_coupled_chunks_on_the_ranks_asked(tmp_path, monkeypat
                           "2"], ["analyse_run.py", "alginate-U0.0106", "--no-frames"]]
 
 
+def test_run_lane_goes_past_the_files_time_end_only_when_asked(tmp_path, monkeypatch):
+    """An alginate run still `running` at its file's 35 s is done there (its frames
+    analysed, `finished` written); with --time-end 36 it gets a chunk to 36 s first, and
+    is done there."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    series = tmp_path / "alginate-U0.0106" / "output-alginate-U0.0106" / \
+        "alginate-U0.0106_time_series.csv"
+    calls = []
+
+    class Running:
+        returncode = 0
+        stdout = '{"row": {"state": "running"}}'
+
+    def fake_run(args, **kwargs):
+        args = [Path(x).name for x in args[1:2]] + list(args[2:])
+        calls.append(args)
+        if args[0] == "run_case.py":  # the chunk reaches its --time-end
+            with open(series, "a") as f:
+                f.write(f"{args[args.index('--time-end') + 1]},43.9\n")
+        return Running()
+
+    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    for argv, chunks, end in ((["alginate-U0.0106"], [], "35.000"),
+                              (["--time-end", "36", "alginate-U0.0106"], ["36.0"], "36.000")):
+        series.parent.mkdir(parents=True, exist_ok=True)
+        series.write_text("time,pressure_drop_Pa\n35.0,43.9\n")
+        (tmp_path / "alginate-U0.0106" / "finished").unlink(missing_ok=True)
+        calls.clear()
+        assert run_lane.main(["--chunk", "1"] + argv) == 0
+        assert [c[c.index("--time-end") + 1] for c in calls if c[0] == "run_case.py"] == chunks
+        assert calls[-2:] == [["analyse_run.py", "alginate-U0.0106"],
+                              ["slip_deficit.py", "alginate-U0.0106"]]
+        assert (tmp_path / "alginate-U0.0106" / "finished").read_text() == \
+            f"running at {end} s\n"
+    with pytest.raises(SystemExit):
+        run_lane.main(["--time-end", "0", "alginate-U0.0106"])
+
+
 def test_cpu_cost_is_the_runs_cpu_time_over_its_simulated_time(tmp_path):
     """run_case.py records each invocation's CPU time against the simulated time of its
     progress lines (a continued run starts one fluid step after its checkpoint);
