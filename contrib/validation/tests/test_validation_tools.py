@@ -199,6 +199,40 @@ def record_lane_calls(run_lane, monkeypatch):
     return calls
 
 
+def simulate_lane(run_lane, monkeypatch, reached, state_of):
+    """The lane's subprocesses, recorded (script name and arguments) instead of run:
+    each chunk of run_case.py moves its run's time series to its --time-end (``reached``
+    holds each run's simulated time), and analyse_run.py without the frames answers
+    ``state_of(run)``."""
+    calls = []
+
+    def write_series(run):
+        out = run_lane.RUNS_HOME / run / f"output-{run}"
+        out.mkdir(parents=True, exist_ok=True)
+        (out / f"{run}_time_series.csv").write_text(
+            f"time,pressure_drop_Pa\n{reached[run]},43\n")
+
+    class Answer:
+        returncode = 0
+        stdout = ""
+
+    def fake_run(args, **kwargs):
+        call = [Path(x).name for x in args[1:2]] + list(args[2:])
+        calls.append(call)
+        answer = Answer()
+        if call[0] == "run_case.py" and "--time-end" in call:
+            reached[call[1]] = float(call[call.index("--time-end") + 1])
+            write_series(call[1])
+        if call[0] == "analyse_run.py" and "--no-frames" in call:
+            answer.stdout = f'{{"row": {{"state": "{state_of(call[1])}"}}}}'
+        return answer
+
+    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
+    for run in reached:
+        write_series(run)
+    return calls
+
+
 def test_run_lane_analyses_a_continued_run_before_its_next_chunk(tmp_path, monkeypatch):
     """A run with a time series is analysed first; when the protocol says `averaged`,
     the lane marks it finished, analyses its frames and starts no chunk of it (the next
@@ -272,29 +306,11 @@ def test_run_lane_goes_past_the_files_time_end_only_when_asked(tmp_path, monkeyp
     is done there."""
     import run_lane
     monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
-    series = tmp_path / "alginate-U0.0106" / "output-alginate-U0.0106" / \
-        "alginate-U0.0106_time_series.csv"
-    calls = []
-
-    class Running:
-        returncode = 0
-        stdout = '{"row": {"state": "running"}}'
-
-    def fake_run(args, **kwargs):
-        args = [Path(x).name for x in args[1:2]] + list(args[2:])
-        calls.append(args)
-        if args[0] == "run_case.py":  # the chunk reaches its --time-end
-            with open(series, "a") as f:
-                f.write(f"{args[args.index('--time-end') + 1]},43.9\n")
-        return Running()
-
-    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
     for argv, chunks, end in ((["alginate-U0.0106"], [], "35.000"),
                               (["--time-end", "36", "alginate-U0.0106"], ["36.0"], "36.000")):
-        series.parent.mkdir(parents=True, exist_ok=True)
-        series.write_text("time,pressure_drop_Pa\n35.0,43.9\n")
         (tmp_path / "alginate-U0.0106" / "finished").unlink(missing_ok=True)
-        calls.clear()
+        calls = simulate_lane(run_lane, monkeypatch, {"alginate-U0.0106": 35.0},
+                              lambda run: "running")
         assert run_lane.main(["--chunk", "1"] + argv) == 0
         assert [c[c.index("--time-end") + 1] for c in calls if c[0] == "run_case.py"] == chunks
         assert calls[-2:] == [["analyse_run.py", "alginate-U0.0106"],
@@ -608,32 +624,7 @@ def test_run_lane_rotate_packs_first_then_gives_each_run_a_chunk_in_turn(
     reached = {"alginate-U0.0106": 11.9, "alginate-U0.00424": 9.0}
     answers = {"alginate-U0.0106": ["running", "running", "averaged"],
                "alginate-U0.00424": ["running", "running", "running", "averaged"]}
-    calls = []
-
-    def write_series(run):
-        out = tmp_path / run / f"output-{run}"
-        out.mkdir(parents=True, exist_ok=True)
-        (out / f"{run}_time_series.csv").write_text(
-            f"time,pressure_drop_Pa\n{reached[run]},43\n")
-
-    class Answer:
-        returncode = 0
-        stdout = ""
-
-    def fake_run(args, **kwargs):
-        call = [Path(x).name for x in args[1:2]] + list(args[2:])
-        calls.append(call)
-        answer = Answer()
-        if call[0] == "run_case.py" and "--time-end" in call:
-            reached[call[1]] = float(call[3])
-            write_series(call[1])
-        if call[0] == "analyse_run.py" and "--no-frames" in call:
-            answer.stdout = f'{{"row": {{"state": "{answers[call[1]].pop(0)}"}}}}'
-        return answer
-
-    monkeypatch.setattr(run_lane.subprocess, "run", fake_run)
-    for run in runs:
-        write_series(run)
+    calls = simulate_lane(run_lane, monkeypatch, reached, lambda run: answers[run].pop(0))
     assert run_lane.main(["--rotate", "--chunk", "1", "--ranks", "2", "packing-alginate",
                           *runs]) == 0
     chunks = [(c[1], c[3]) for c in calls if c[0] == "run_case.py" and "--time-end" in c]
