@@ -24,13 +24,18 @@ Issue 20's protocol:
   (the pressure slope) shows no trend beyond 0.005 that its noise resolves (the line
   fitted to 10 batch means, |change| <= 0.005 or |slope| < 2 SE), and whose reported
   voidage has the same mean over the window's first 30 % as over its last half (within
-  0.005, or within 3 SE of the last half's noise: `pseudo_steady_start`).
+  0.005, or within 3 SE of the last half's noise), and whose reported voidage's 10
+  batch means are as independent as those errors take them to be: their residuals about
+  the trend's line not positively autocorrelated (Durbin-Watson, 5 %), or none beyond
+  0.005 (`pseudo_steady_start`).
   A noisy voidage enters its band while the bed still contracts, and a window that keeps
   the contraction never passes. The second test is the eleventh session's: the alginate
   beds' heights went U-shaped (contraction, then re-expansion), which fits a small
   height drift while the pressure-slope voidage still rose through the window. The
   third is the twelfth session's: alginate-U0.00424's voidage fell and came back inside
-  a window of 0.5-13 s (a V), which fits a line within its residuals;
+  a window of 0.5-13 s (a V), which fits a line within its residuals. The fourth is the
+  fourteenth session's: alumina-U0.0849's 3.5 s window was shorter than its bed's slow
+  swing (about 4 s), and two attempts' means differed by 3 combined SE;
 - `state`: "averaged" once such a window exists, both now and on the series cut
   `CONFIRM_S` (1 s) shorter (one lucky fit does not end a run); else "running", with the
   statistics from the entry on;
@@ -64,7 +69,8 @@ sys.path.insert(0, str(ROOT / "contrib/postprocessing/src"))
 from eunoe_post.fluidized_bed.steady_state import (batch_means, drift,  # noqa: E402
                                                    drift_free_start,
                                                    find_pseudo_steady_state,
-                                                   pseudo_steady_start, trend)
+                                                   pseudo_steady_start,
+                                                   residual_correlation, trend)
 from eunoe_post.io import read_pvd  # noqa: E402
 
 SUMMARY_COLUMNS = ["run", "particle", "U_m_s", "drag", "lift", "dp_Pa", "dp_std_Pa",
@@ -281,6 +287,7 @@ def main(argv=None):
     eps_b = batch_means(t, s["bed_voidage"], start)
     drift_eps = drift(t, eps_h, start)
     eps_trend = trend(t, eps, start)
+    eps_residuals = residual_correlation(t, eps, start)
     support = float(np.mean(s["fluid_carries_N"][sel] / s["buoyant_weight_N"][sel]))
     averaged = st.reached and math.isfinite(found) and confirmed
     pred = campaign.prediction(run, ROOT / "doc/validation/predictions.csv")
@@ -313,6 +320,8 @@ def main(argv=None):
              "drift_free_confirmed": bool(confirmed),
              "eps_trend_change": eps_trend.change,
              "eps_trend_change_se": eps_trend.slope_se * eps_trend.duration,
+             "eps_residual_durbin_watson": eps_residuals.durbin_watson,
+             "eps_residual_max": eps_residuals.max_residual,
              "averaged_s": t_end - start, "batch_length_s": eps_b.batch_length,
              "dp_expected_circle_Pa": pt.buoyant_weight_per_area(campaign.AREA_CIRCLE),
              "bed_height_m": float(np.mean(s["bed_height_m"][sel])),
@@ -335,6 +344,8 @@ def main(argv=None):
             row = previous["row"]
             extra = dict(pe, eps_trend_change=extra["eps_trend_change"],
                          eps_trend_change_se=extra["eps_trend_change_se"],
+                         eps_residual_durbin_watson=extra["eps_residual_durbin_watson"],
+                         eps_residual_max=extra["eps_residual_max"],
                          trend_series="doc/validation time_series.csv")
         else:
             extra["series"] = "doc/validation time_series.csv (every 10th fluid step)"

@@ -188,10 +188,11 @@ def main():
                   f"{t['richardson_zaki']}, both against experiment)")
     # The table of doc/validation.md (printed; the document adds the discussion).
     print("| run | state | averaged (s) | dp (Pa) +- SEM | dp / weight | fluid carries "
-          "| eps +- SEM | drift (1/s) | eps trend over the window | eps - drag balance "
+          "| eps +- SEM | drift (1/s) | eps trend over the window "
+          "| batch residuals: DW (largest) | eps - drag balance "
           "| eps - RZ (k) | eps - RZ (k=1) "
           "| channelling (outer/core u) | core-s per s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for run in campaign.RUNS:
         j = DOC / run.name / "summary_row.json"
         if not j.exists():
@@ -203,13 +204,18 @@ def main():
         # error from the batch means (analyse_run's trend test).
         tr = (f"{x['eps_trend_change']:+.4f} +- {x['eps_trend_change_se']:.4f}"
               if "eps_trend_change" in x else "")
+        # The Durbin-Watson statistic of the batch means' residuals about that line
+        # (d* = 1.317 for 10 batches at 5 %), and the largest residual.
+        dw = (f"{x['eps_residual_durbin_watson']:.2f} ({x['eps_residual_max']:.4f})"
+              if "eps_residual_durbin_watson" in x else "")
         # Two decimals fewer for the alumina's 3,600 Pa than for the alginate's 44 Pa.
         p = 0 if r["dp_Pa"] > 1000 else 2
         print(f"| {r['run']} | {r['state']} | {x['average_from_s']:.2f}-{r['t_end_s']:.2f} | "
               f"{r['dp_Pa']:.{p}f} +- {r['dp_sem_Pa']:.{p + 1}f} (std {r['dp_std_Pa']:.{p}f}) | "
               f"{r['dp_Pa'] / r['dp_expected_Pa']:.4f} | {r['support_fluid']:.4f} | "
               f"{r['eps']:.4f} +- {r['eps_sem']:.4f} (std {r['eps_std']:.4f}) | "
-              f"{r['drift_eps_per_s']:+.4f} | {tr} | {r['eps'] - r['eps_drag_balance']:+.4f} | "
+              f"{r['drift_eps_per_s']:+.4f} | {tr} | {dw} | "
+              f"{r['eps'] - r['eps_drag_balance']:+.4f} | "
               f"{r['eps'] - r['eps_rz_k']:+.4f} | {r['eps'] - r['eps_rz_k1']:+.4f} | "
               f"{ch:.2f} | {r['core_s_per_sim_s']:.0f} |")
 

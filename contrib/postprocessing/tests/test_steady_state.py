@@ -164,9 +164,15 @@ def assert_alarm_rate(ratio, n_se, dof, nominal, n_series=400):
     from scipy.stats import t as student
     expected = 2 * student.sf(n_se, dof)
     assert expected == pytest.approx(nominal, abs=0.001)
+    assert_rate(lambda t, v: abs(ratio(t, v)) >= n_se, expected, n_series)
+
+
+def assert_rate(alarm, expected, n_series=400):
+    """``alarm(t, v)`` holds on the stationary series of ``assert_alarm_rate`` in a
+    fraction within 4 binomial standard deviations of ``expected``."""
     rng = np.random.default_rng(20261224)
     t = np.arange(0.0, 10.0, 1e-3)
-    alarms = sum(abs(ratio(t, 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015))) >= n_se
+    alarms = sum(bool(alarm(t, 0.65 + correlated_noise(rng, len(t), 1e-3, 0.1, 0.015)))
                  for _ in range(n_series))
     sd = np.sqrt(expected * (1 - expected) / n_series)
     assert abs(alarms / n_series - expected) <= 4 * sd
@@ -261,3 +267,96 @@ def test_pseudo_steady_start_refuses_a_wave_that_ends_inside_the_window():
     assert 3.75 < expected < 8.0
     s = pseudo_steady_start(t, flat, eps, 0.5, least=5.0, max_change=0.005)
     assert s == pytest.approx(expected, abs=0.5)
+
+
+def test_durbin_watson_critical_value_is_exact_and_inside_the_published_bounds():
+    """The 5 % point of the Durbin-Watson statistic about a fitted line, by Imhof's
+    inversion: inside Savin and White's (1977) bounds d_L <= d* <= d_U (10 points: 0.879
+    and 1.320; 20 points: 1.201 and 1.411), and below it in 5 % of independent normal
+    samples (200,000 draws: binomial sd 0.05 %, so within 0.25 %)."""
+    from eunoe_post.fluidized_bed import durbin_watson_critical
+    c10, c20 = durbin_watson_critical(10), durbin_watson_critical(20)
+    assert 0.879 <= c10 <= 1.320 and 1.201 <= c20 <= 1.411
+    rng = np.random.default_rng(1950)
+    x = np.column_stack([np.ones(10), np.arange(10.0)])
+    m = np.eye(10) - x @ np.linalg.solve(x.T @ x, x.T)
+    e = rng.normal(size=(200000, 10)) @ m
+    d = np.sum(np.diff(e, axis=1)**2, axis=1) / np.sum(e**2, axis=1)
+    assert np.mean(d < c10) == pytest.approx(0.05, abs=0.0025)
+    assert durbin_watson_critical(10, 0.01) < c10
+
+
+def test_residual_correlation_is_calibrated_on_correlated_noise():
+    """On the trend's stationary series (0.1 s correlation, 10 batches of 1 s) the batch
+    means are nearly independent, so the Durbin-Watson test alone (no tolerance) refuses
+    about 5 % of them (one-sided, at its default level), within 4 binomial sd over 400
+    series."""
+    from eunoe_post.fluidized_bed import residual_correlation
+    assert_rate(lambda t, v: not residual_correlation(t, v, 0.0).passes(0.0), 0.05)
+
+
+def test_residual_correlation_passes_a_curve_too_small_to_matter():
+    """A voidage that still creeps towards its value along a parabola (0.002 over 10 s)
+    with little noise: the residuals about the line follow the curve (d far below d*),
+    but the largest is the line's miss of the parabola at the outermost batch (x = 0.05
+    of the window's ten, 0.002 x 0.12 = 0.00024), so a tolerance of 0.005 passes it
+    and one of half that residual does not."""
+    from eunoe_post.fluidized_bed import durbin_watson_critical, residual_correlation
+    rng = np.random.default_rng(2)
+    t = np.arange(0.0, 10.0 + 1e-9, 1e-2)
+    v = 0.5 + 0.002 * ((t - 10.0) / 10.0)**2 + rng.normal(0.0, 1e-5, len(t))
+    rc = residual_correlation(t, v, 0.0)
+    assert rc.durbin_watson < 0.5 * durbin_watson_critical(10)
+    x = (np.arange(10) + 0.5) / 10  # the batch centres; a batch's mean of x^2 is
+    miss = x**2 - np.polyval(np.polyfit(x, x**2, 1), x)  # x_c^2 + a constant
+    assert np.max(np.abs(miss)) == pytest.approx(0.12, abs=1e-9)
+    assert rc.max_residual == pytest.approx(0.002 * 0.12, rel=0.05)
+    assert rc.passes(0.005) and not rc.passes(0.5 * rc.max_residual)
+
+
+def swings(rng, duration, n_series=200, dt=1e-2):
+    """Series like alumina-U0.0849's voidage: a slow swing of 4 s period and amplitude
+    0.02 (random phase) on fast noise of standard deviation 0.02 and 0.07 s correlation."""
+    t = np.arange(0.0, duration + 1e-9, dt)
+    for _ in range(n_series):
+        yield t, (0.48 + 0.02 * np.sin(2 * np.pi * t / 4.0 + rng.uniform(0, 2 * np.pi))
+                  + correlated_noise(rng, len(t), dt, 0.07, 0.02))
+
+
+def test_residual_correlation_refuses_a_window_of_less_than_two_swings():
+    """A window of 7 s holds 1.75 of the slow swings: its 0.7 s batch means follow one
+    another, and the swing is not averaged out (its part of the mean is up to 0.02 / (1.75
+    pi), about 0.004). Neither the trend (its residuals hide the swing) nor the mean shift
+    (beginning and end alike at random phases) resolves it: each refuses at most 5 % of
+    such windows (measured: 2 % and 1 %). The residual correlation refuses at least 30 %
+    (measured: 44 %). From 2.5 swings on (10 s), the batches are long enough (0.25 of a
+    swing) that it refuses at most 5 % (measured: 1 %)."""
+    from eunoe_post.fluidized_bed import mean_shift, residual_correlation, trend
+    rng = np.random.default_rng(4)
+    short = list(swings(rng, 7.0))
+    assert np.mean([not trend(t, v, 0.0).passes(0.005) for t, v in short]) <= 0.05
+    assert np.mean([not mean_shift(t, v, 0.0).passes(0.005) for t, v in short]) <= 0.05
+    assert np.mean([not residual_correlation(t, v, 0.0).passes(0.005)
+                    for t, v in short]) >= 0.30
+    long = swings(rng, 10.0)
+    assert np.mean([not residual_correlation(t, v, 0.0).passes(0.005) for t, v in long]) <= 0.05
+
+
+def test_pseudo_steady_start_refuses_a_window_shorter_than_two_swings():
+    """One of ``swings``'s series (seed 4), on a steady height, searched from 3.5 s with
+    windows of at least 3 s (alumina-U0.0849's case at 7 s). Up to 7 s the height, trend
+    and mean-shift tests accept the window from 3.5 s (the residual test switched off:
+    alpha 1e-9), but its residuals are correlated, and no start is accepted. By 13 s the
+    window from 3.5 s holds 2.4 swings and is accepted."""
+    from eunoe_post.fluidized_bed import pseudo_steady_start
+    rng = np.random.default_rng(4)
+    t = np.arange(0.0, 13.0 + 1e-9, 1e-2)
+    v = (0.48 + 0.02 * np.sin(2 * np.pi * t / 4.0 + rng.uniform(0, 2 * np.pi))
+         + correlated_noise(rng, len(t), 1e-2, 0.07, 0.02))
+    flat = np.full_like(t, 0.48)
+    upto7 = t <= 7.0 + 1e-9
+    args = (3.5, 3.0, 0.005)
+    assert pseudo_steady_start(t[upto7], flat[upto7], v[upto7], *args,
+                               alpha=1e-9) == pytest.approx(3.5)
+    assert np.isnan(pseudo_steady_start(t[upto7], flat[upto7], v[upto7], *args))
+    assert pseudo_steady_start(t, flat, v, *args) == pytest.approx(3.5)

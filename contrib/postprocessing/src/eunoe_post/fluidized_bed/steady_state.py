@@ -6,6 +6,7 @@ thesis); averages and standard deviations are taken from then on (the thesis com
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -149,6 +150,18 @@ def _window(times, values, start):
     return times[sel], values[sel]
 
 
+def _batch_points(times, values, start, n_batches):
+    """The ``n_batches`` batch means of ``values`` over [start, t_end] (consecutive runs
+    of equally many samples) and their mean times; None where the window holds fewer
+    than two samples per batch."""
+    t, v = _window(times, values, start)
+    if len(t) < 2 * n_batches:
+        return None
+    parts = np.array_split(np.arange(len(t)), n_batches)
+    return (np.array([np.mean(t[i]) for i in parts]),
+            np.array([np.mean(v[i]) for i in parts]), t)
+
+
 @dataclass
 class Trend:
     slope: float     # per second: the line fitted to the batch means
@@ -177,17 +190,109 @@ def trend(times: np.ndarray, values: np.ndarray, start: float,
     Why batch means: a raw least-squares fit treats every output step as independent,
     so its standard error is far too small for a bed whose fluctuations last many steps;
     batches longer than the correlation time give nearly independent points."""
-    t, v = _window(times, values, start)
     nan = float("nan")
-    if len(t) < 2 * n_batches or n_batches < 3:
+    pts = _batch_points(times, values, start, n_batches)
+    if pts is None or n_batches < 3:
+        t, _ = _window(times, values, start)
         return Trend(nan, nan, float(t[-1] - start) if len(t) else nan)
-    parts = np.array_split(np.arange(len(t)), n_batches)
-    bt = np.array([np.mean(t[i]) for i in parts])
-    bv = np.array([np.mean(v[i]) for i in parts])
+    bt, bv, t = pts
     slope, intercept = np.polyfit(bt, bv, 1)
     residual = bv - (slope * bt + intercept)
     se = np.sqrt(np.sum(residual**2) / (n_batches - 2) / np.sum((bt - np.mean(bt))**2))
     return Trend(float(slope), float(se), float(t[-1] - start))
+
+
+def _durbin_watson_weights(n):
+    """The nonzero eigenvalues of M A M (A the first-difference quadratic form, M the
+    projection off an intercept and a line through n equally spaced points): the
+    Durbin-Watson statistic of independent normal errors about a fitted line is
+    sum(l_i z_i^2) / sum(z_i^2), z_i independent standard normals (Durbin and Watson
+    1950)."""
+    x = np.column_stack([np.ones(n), np.arange(n, dtype=float)])
+    m = np.eye(n) - x @ np.linalg.solve(x.T @ x, x.T)
+    d = np.diff(np.eye(n), axis=0)
+    lam = np.linalg.eigvalsh(m @ (d.T @ d) @ m)
+    return np.sort(lam)[2:]  # the two zeros belong to the fitted intercept and slope
+
+
+def _imhof_below_zero(w):
+    """P(sum w_i z_i^2 < 0) for independent standard normals z_i (Imhof 1961, Eq. 3.2
+    with x = 0)."""
+    from scipy.integrate import quad
+
+    def integrand(u):
+        theta = 0.5 * np.sum(np.arctan(w * u))
+        rho = np.prod((1.0 + (w * u)**2)**0.25)
+        return np.sin(theta) / (u * rho)
+
+    integral, _ = quad(integrand, 0.0, np.inf, limit=500)
+    return 0.5 - integral / np.pi
+
+
+@lru_cache(maxsize=None)
+def durbin_watson_critical(n_batches: int, alpha: float = 0.05) -> float:
+    """The lower alpha point d* of the Durbin-Watson statistic of ``n_batches``
+    independent normal points about a line fitted through equally spaced times: below
+    d* in a fraction alpha of them. Exact (Imhof's inversion of the characteristic
+    function), not a bound: Savin and White's 1977 table gives only d_L <= d* <= d_U
+    (0.879 and 1.320 for 10 points, 5 %)."""
+    from scipy.optimize import brentq
+    lam = _durbin_watson_weights(n_batches)
+    return float(brentq(lambda c: _imhof_below_zero(lam - c) - alpha, lam[0] + 1e-9,
+                        lam[-1] - 1e-9, xtol=1e-8))
+
+
+@dataclass
+class ResidualCorrelation:
+    durbin_watson: float  # of the batch means' residuals about their fitted line
+    max_residual: float   # the largest of those residuals, in absolute value
+    n_batches: int
+
+    @property
+    def lag1(self) -> float:
+        """The residuals' lag-1 autocorrelation, about 1 - d / 2."""
+        return 1.0 - 0.5 * self.durbin_watson
+
+    def passes(self, max_change: float, alpha: float = 0.05) -> bool:
+        """No correlation that matters: the residuals show no positive autocorrelation
+        at level ``alpha`` (one-sided: d >= d*(n, alpha)), or none of them exceeds
+        ``max_change``. Why the second: what the line misses then moves no batch mean,
+        and so not the window's mean, by more than the drift the protocol allows
+        (``Trend.passes``'s tolerance, applied to what is left after the line). A slow
+        approach to the steady value (a curved trend) correlates the residuals too,
+        however small it is."""
+        if not (np.isfinite(self.durbin_watson) and np.isfinite(self.max_residual)):
+            return False
+        return (self.max_residual <= max_change
+                or self.durbin_watson >= durbin_watson_critical(self.n_batches, alpha))
+
+
+def residual_correlation(times: np.ndarray, values: np.ndarray, start: float,
+                         n_batches: int = 10) -> ResidualCorrelation:
+    """The Durbin-Watson statistic d = sum (e_(i+1) - e_i)^2 / sum e_i^2 of the residuals
+    e_i of ``n_batches`` batch means of ``values`` over [start, t_end] about the line that
+    ``trend`` fits to them.
+
+    Why: ``batch_means``'s error and ``trend``'s slope error both take the batch means as
+    independent. They are so only where each batch is long against the series' slowest
+    fluctuation. A window shorter than the bed's slow swing (alumina-U0.0849: its height
+    fell 297 -> 284 mm and came back in about 4 s; a 3.5 s window of 0.35 s batches)
+    holds a smooth run of batch means, which a line fits no better than noise: the
+    trend passed at 1.95 SE, while the two attempts' means differed by 3 combined SE.
+    Their residuals are then correlated (d well below 2), which is what this test sees;
+    batch means as independent as the errors assume give d near 2. Residuals about the
+    line rather than the mean, so that a drift small enough to be allowed is not taken
+    for correlation (Durbin and Watson's test of a regression's errors)."""
+    pts = _batch_points(times, values, start, n_batches)
+    nan = float("nan")
+    if pts is None or n_batches < 4:
+        return ResidualCorrelation(nan, nan, n_batches)
+    bt, bv, _ = pts
+    slope, intercept = np.polyfit(bt, bv, 1)
+    e = bv - (slope * bt + intercept)
+    ss = float(np.sum(e**2))
+    d = float(np.sum(np.diff(e)**2) / ss) if ss > 0 else nan
+    return ResidualCorrelation(d, float(np.max(np.abs(e))), n_batches)
 
 
 @dataclass
@@ -242,7 +347,7 @@ def mean_shift(times: np.ndarray, values: np.ndarray, start: float,
 def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
                         values: np.ndarray, first: float, least: float,
                         max_change: float, step: float = 0.1, n_se: float = 2.0,
-                        n_batches: int = 10) -> float:
+                        n_batches: int = 10, alpha: float = 0.05) -> float:
     """The earliest start s >= ``first`` (in ``step`` increments) whose window [s, t_end]
     lasts at least ``least`` seconds and on which both
     - ``height_values`` (the voidage from the bed height: smooth) drift by at most
@@ -250,7 +355,10 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
     - ``values`` (the voidage as reported: the pressure slope, noisy) show no trend
       beyond ``max_change`` that their noise resolves (``Trend.passes``), and
     - the window's first 30 % and last 50 % of ``values`` agree within ``max_change``
-      or 3 standard errors of the end's noise (``MeanShift.passes``).
+      or 3 standard errors of the end's noise (``MeanShift.passes``), and
+    - the residuals of ``values``'s batch means about the trend's line are not
+      positively autocorrelated at level ``alpha``, or all within ``max_change``
+      (``ResidualCorrelation.passes``).
     NaN where no start qualifies.
 
     Why all three: the bed height is the mean particle height doubled, exact only for a
@@ -258,7 +366,10 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
     small height drift while the reported voidage still rises through the window. And a
     voidage that falls and comes back early in the window (alginate-U0.00424's wave of
     compaction, 0.500 to 0.461 and back by 8 s of a 0.5-13 s window) fits a line whose
-    residuals hide it; its beginning and end differ."""
+    residuals hide it; its beginning and end differ. And a window shorter than the
+    bed's slow swing (alumina-U0.0849's 3.5 s against a swing of about 4 s) holds batch
+    means that follow one another: the errors the other tests take them to have are too
+    small, so the run goes on until its batches are long enough to be independent."""
     times = np.asarray(times, dtype=float)
     height_values = np.asarray(height_values, dtype=float)
     values = np.asarray(values, dtype=float)
@@ -270,6 +381,8 @@ def pseudo_steady_start(times: np.ndarray, height_values: np.ndarray,
     def steady(s):
         return (_drift_within(times[ok], height_values[ok], s, t_end, max_change)
                 and trend(times, values, s, n_batches).passes(max_change, n_se)
-                and mean_shift(times, values, s).passes(max_change))
+                and mean_shift(times, values, s).passes(max_change)
+                and residual_correlation(times, values, s, n_batches).passes(max_change,
+                                                                           alpha))
 
     return _earliest_start(times[ok], first, least, step, steady)
