@@ -693,3 +693,25 @@ def test_bottom_layer_counts_the_solids_the_field_puts_below_the_distributor():
     assert below == pytest.approx((0.01 + 0.1) * area * h)
     assert fluid == pytest.approx([0.7, 0.6])
     assert particles == pytest.approx([0.8, 0.8])
+
+
+def test_slab_forces_split_each_slab_between_fluid_acceleration_and_contacts():
+    """A bed of equal particles spread evenly over 0.3 m (H = 0.3 m by the mean height),
+    each slab of 0.1 H holding a tenth of its weight. The lower half's particles get 1.1
+    times their buoyant weight from the fluid and accelerate by the 0.1 (no contacts);
+    the upper half's get 0.9 and are held up by contacts (no acceleration). The shares
+    are those fractions of the bed's weight, per slab; the 11th slab (above H) is
+    empty."""
+    from slab_forces import G, slab_shares
+    n = 10000
+    x = -0.45 + 0.3 * (np.arange(n) + 0.5) / n
+    vol = np.full(n, 1e-8)
+    w = (3586.0 - 996.78) * G * vol
+    lower = x < -0.45 + 0.15
+    support = np.where(lower, 1.1, 0.9) * w
+    net = np.where(lower, 0.1 * w, 0.0)
+    weight, fluid, acc, contacts = slab_shares(x, vol, support, net, 3586.0, 996.78, -0.45)
+    assert weight == pytest.approx(np.r_[np.full(10, 0.1), 0.0], abs=1e-12)
+    assert fluid == pytest.approx(np.r_[np.full(5, 0.11), np.full(5, 0.09), 0.0], abs=1e-12)
+    assert acc == pytest.approx(np.r_[np.full(5, 0.01), np.zeros(6)], abs=1e-12)
+    assert contacts == pytest.approx(np.r_[np.zeros(5), np.full(5, 0.01), 0.0], abs=1e-12)
