@@ -248,11 +248,6 @@ class ResidualCorrelation:
     max_residual: float   # the largest of those residuals, in absolute value
     n_batches: int
 
-    @property
-    def lag1(self) -> float:
-        """The residuals' lag-1 autocorrelation, about 1 - d / 2."""
-        return 1.0 - 0.5 * self.durbin_watson
-
     def passes(self, max_change: float, alpha: float = 0.05) -> bool:
         """No correlation that matters: the residuals show no positive autocorrelation
         at level ``alpha`` (one-sided: d >= d*(n, alpha)), or none of them exceeds
