@@ -33,12 +33,11 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import campaign  # noqa: E402
 from campaign import write_atomically  # noqa: E402
+from run_case import ROOT, RUNS_HOME  # noqa: E402
 
-ROOT = HERE.parent.parent
 sys.path.insert(0, str(ROOT / "contrib/postprocessing/src"))
 from eunoe_post.io import read_pvd  # noqa: E402
 
-RUNS_HOME = Path.home() / "eunoe-runs"
 G = campaign.G
 SUPPORT_FIELDS = ("drag_force", "pressure_force", "lift_force", "shear_force")
 
