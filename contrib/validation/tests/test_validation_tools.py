@@ -715,3 +715,16 @@ def test_slab_forces_split_each_slab_between_fluid_acceleration_and_contacts():
     assert fluid == pytest.approx(np.r_[np.full(5, 0.11), np.full(5, 0.09), 0.0], abs=1e-12)
     assert acc == pytest.approx(np.r_[np.full(5, 0.01), np.zeros(6)], abs=1e-12)
     assert contacts == pytest.approx(np.r_[np.zeros(5), np.full(5, 0.01), 0.0], abs=1e-12)
+
+
+def test_block_means_of_a_line_are_its_values_at_the_block_centres():
+    # The mean of a linear function over a block of uniform samples is its value at the
+    # block's centre; NaNs (the pressure slope's first steps) are left out, and a block
+    # with no finite sample is dropped.
+    from start_check_figure import block_means
+    t = np.arange(0.0, 3.0, 0.001) + 0.0005
+    y = 0.6 + 0.01 * t
+    y[t < 0.5] = np.nan
+    centres, means = block_means(t, y, 0.5)
+    assert np.allclose(centres, [0.75, 1.25, 1.75, 2.25, 2.75])
+    assert np.allclose(means, 0.6 + 0.01 * centres, atol=1e-12)
