@@ -110,6 +110,9 @@ RUNS = [
     # per particle (the same pseudo-steady voidage within 0.01).
     Run("alumina-U0.1570-packed", ALUMINA, 0.157033, start="packed"),
     Run("alginate-U0.0106-packed", ALGINATE, 0.0106, start="packed"),
+    # The alginate start check failed (sixteenth session: -0.018), so the alginate
+    # campaign moves to packed starts: its other velocity from the same packing.
+    Run("alginate-U0.00424-packed", ALGINATE, 0.00424, start="packed"),
 ]
 RUNS_BY_NAME = {r.name: r for r in RUNS}
 # Issue 20: the packed and the spread start reach the same pseudo-steady voidage within
@@ -150,19 +153,34 @@ RMSE_REFERENCES = (("drag_balance", "eps_drag_balance"), ("rz_k", "eps_rz_k"),
                    ("rz_k1", "eps_rz_k1"))
 
 
-def voidage_rmse(rows):
+def campaign_starts(checks):
+    """The start each particle's campaign uses, from start_check's dicts: issue 20 moves
+    a particle to packed starts once its start check has failed; a passed or pending
+    check keeps the spread start the runs began with."""
+    starts = {name: "spread" for name in PARTICLES}
+    for c in checks:
+        if c["verdict"] == "fail":
+            starts[RUNS_BY_NAME[c["packed"]].particle.name] = "packed"
+    return starts
+
+
+def voidage_rmse(rows, starts=None):
     """Eq. 6.38 per particle over the averaged runs that stand for an inlet velocity:
-    Rong, lift, spread start (the thesis's standard set-up), against each of our
-    predictions (RMSE_REFERENCES), with the runs counted. Rows are summary rows
-    (dicts); a particle without such a run is left out."""
+    Rong, lift, and the particle's start in @p starts (default: campaign_starts of the
+    rows' start checks), against each of our predictions (RMSE_REFERENCES), with the
+    runs counted and the start named. Rows are summary rows (dicts); a particle without
+    such a run is left out."""
+    if starts is None:
+        starts = campaign_starts(start_check(rows))
     out = {}
     for name in PARTICLES:
         mine = [r for r in rows if r["particle"] == name and r["state"] == "averaged"
                 and r["drag"] == "rong" and r["lift"] == "on"
-                and RUNS_BY_NAME[r["run"]].start == "spread"]
+                and RUNS_BY_NAME[r["run"]].start == starts[name]]
         if not mine:
             continue
-        res = {"runs": len(mine), "velocities": sorted(float(r["U_m_s"]) for r in mine)}
+        res = {"runs": len(mine), "velocities": sorted(float(r["U_m_s"]) for r in mine),
+               "start": starts[name]}
         for key, column in RMSE_REFERENCES:
             res[key] = math.sqrt(sum((float(r["eps"]) - float(r[column])) ** 2
                                      for r in mine) / len(mine))

@@ -171,18 +171,26 @@ def main():
                   f"{campaign.START_CHECK_EPS})")
     # Eq. 6.38 over the averaged runs, against our predictions (the thesis's numbers are
     # against its experiments, which are not given as numbers).
-    rmse = campaign.voidage_rmse(rows)
+    # One row per particle and start with averaged runs; `campaign` marks the start the
+    # particle's campaign uses (campaign_starts: packed once its start check failed).
+    chosen = campaign.campaign_starts(checks)
+    rmse = [(name, r, r["start"] == chosen[name])
+            for start in ("spread", "packed")
+            for name, r in campaign.voidage_rmse(
+                rows, {p: start for p in campaign.PARTICLES}).items()]
     with open(DOC / "rmse.csv", "w") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow(["particle", "runs", "velocities_m_s"]
+        w.writerow(["particle", "start", "campaign", "runs", "velocities_m_s"]
                    + [f"rmse_vs_{k}" for k, _ in campaign.RMSE_REFERENCES]
                    + ["thesis_simulation_vs_experiment", "thesis_rz_vs_experiment"])
-        for name, r in rmse.items():
+        for name, r, used in rmse:
             t = campaign.THESIS_RMSE[name]
-            w.writerow([name, r["runs"], " ".join(f"{u:g}" for u in r["velocities"])]
+            w.writerow([name, r["start"], "yes" if used else "no", r["runs"],
+                        " ".join(f"{u:g}" for u in r["velocities"])]
                        + [f"{r[k]:.4f}" for k, _ in campaign.RMSE_REFERENCES]
                        + [t["simulation"], t["richardson_zaki"]])
-            print(f"RMSE {name} over {r['runs']} run(s): drag balance "
+            print(f"RMSE {name}, {r['start']} start{' (the campaign)' if used else ''}, "
+                  f"over {r['runs']} run(s): drag balance "
                   f"{r['drag_balance']:.4f}, RZ(k) {r['rz_k']:.4f}, RZ(k=1) "
                   f"{r['rz_k1']:.4f} (thesis: simulation {t['simulation']}, RZ "
                   f"{t['richardson_zaki']}, both against experiment)")

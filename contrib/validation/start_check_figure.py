@@ -5,8 +5,9 @@
 
 The start check (campaign.start_check) compares two averaged voidages. While the packed
 run still moves, or when the two disagree, what matters is why: this draws both runs
-from their committed files in doc/validation/<run>/ (time_series.csv, and slip.csv from
-slip_deficit.py where it exists) into doc/validation/start_check_<packed run>.png:
+from their committed files in doc/validation/<run>/ (time_series.csv, and slip_history.csv
+or else slip.csv from slip_deficit.py where one exists) into
+doc/validation/start_check_<packed run>.png:
 
 - the bed height;
 - the reported voidage (the pressure slope, 0.5 s means), the particles' mean void
@@ -65,8 +66,11 @@ def main(argv=None):
         tc, eps = block_means(s["time"], s["bed_voidage"], 0.5)
         axes[1].plot(tc, eps, color=colour, lw=1,
                      label=f"{name}: pressure slope, 0.5 s means")
-        slip = DOC / name / "slip.csv"
-        if not slip.exists():
+        # slip_history.csv: slip_deficit.py's rows from the run's start (kept beside the
+        # window's slip.csv, which the voidage plot's summary comes from).
+        slip = next((p for p in (DOC / name / "slip_history.csv", DOC / name / "slip.csv")
+                     if p.exists()), None)
+        if slip is None:
             continue
         f = np.genfromtxt(slip, delimiter=",", names=True)
         axes[1].plot(f["time"], f["eps_p"], color=colour, ls="--", lw=1,

@@ -515,7 +515,8 @@ def test_voidage_rmse_takes_the_averaged_standard_runs_only():
         r = campaign.RUNS_BY_NAME[run]
         return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
                 "lift": "on" if r.lift else "off", "state": state, "eps": eps,
-                "eps_drag_balance": db, "eps_rz_k": rz, "eps_rz_k1": rz1}
+                "eps_sem": 0.001, "eps_drag_balance": db, "eps_rz_k": rz,
+                "eps_rz_k1": rz1}
     rows = [row("alumina-U0.0849", 0.50, 0.52, 0.52, 0.49),
             row("alumina-U0.1220", 0.55, 0.61, 0.60, 0.56),
             row("alumina-U0.1570", 0.64, 0.69, 0.67, 0.63, state="running"),
@@ -529,6 +530,33 @@ def test_voidage_rmse_takes_the_averaged_standard_runs_only():
     assert r["alumina"]["drag_balance"] == pytest.approx(math.sqrt((0.02**2 + 0.06**2) / 2))
     assert r["alumina"]["rz_k"] == pytest.approx(math.sqrt((0.02**2 + 0.05**2) / 2))
     assert r["alumina"]["rz_k1"] == pytest.approx(math.sqrt((0.01**2 + 0.01**2) / 2))
+
+
+def test_a_failed_start_check_moves_that_particle_alone_to_packed_starts():
+    """Issue 20: a particle whose start check failed takes its RMSE over its packed runs;
+    a passed or pending check keeps the spread runs."""
+    def row(run, eps, sem=0.001, state="averaged"):
+        r = campaign.RUNS_BY_NAME[run]
+        return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
+                "lift": "on" if r.lift else "off", "state": state, "eps": eps,
+                "eps_sem": sem, "eps_drag_balance": 0.70, "eps_rz_k": 0.70,
+                "eps_rz_k1": 0.70}
+    rows = [row("alumina-U0.1570", 0.645), row("alumina-U0.1570-packed", 0.646),
+            row("alginate-U0.0106", 0.66), row("alginate-U0.0106-packed", 0.64, state="running"),
+            row("alginate-U0.00424-packed", 0.50, state="running")]
+    assert campaign.campaign_starts(campaign.start_check(rows)) == {
+        "alumina": "spread", "alginate": "spread"}  # alginate's check still pending
+    assert campaign.voidage_rmse(rows)["alginate"]["runs"] == 1
+    rows[3]["state"] = "averaged"  # -0.02: the alginate check fails
+    starts = campaign.campaign_starts(campaign.start_check(rows))
+    assert starts == {"alumina": "spread", "alginate": "packed"}
+    r = campaign.voidage_rmse(rows)
+    assert (r["alumina"]["start"], r["alumina"]["runs"]) == ("spread", 1)
+    assert (r["alginate"]["start"], r["alginate"]["velocities"]) == ("packed", [0.0106])
+    assert r["alginate"]["drag_balance"] == pytest.approx(0.06)
+    rows[4]["state"] = "averaged"
+    assert campaign.voidage_rmse(rows)["alginate"]["drag_balance"] == pytest.approx(
+        math.sqrt((0.06**2 + 0.20**2) / 2))
 
 
 def write_synthetic_run(folder, run, t, height, voidage):
