@@ -508,15 +508,19 @@ def test_frozen_bed_file_is_the_runs_with_the_particles_frozen(mode, length):
     assert [l for l in new.splitlines() if l in keep] == keep
 
 
+def summary_row(run, eps, db=0.70, rz=0.70, rz1=0.70, state="averaged", sem=0.001):
+    """The columns of a summary row that start_check and voidage_rmse read, for @p run
+    of campaign.RUNS with voidage @p eps and predictions @p db, @p rz, @p rz1."""
+    r = campaign.RUNS_BY_NAME[run]
+    return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
+            "lift": "on" if r.lift else "off", "state": state, "eps": eps,
+            "eps_sem": sem, "eps_drag_balance": db, "eps_rz_k": rz, "eps_rz_k1": rz1}
+
+
 def test_voidage_rmse_takes_the_averaged_standard_runs_only():
     """Eq. 6.38 per particle over the averaged Rong, lift, spread runs; a running run, a
     no-lift run, another drag law and a packed start are left out."""
-    def row(run, eps, db, rz, rz1, state="averaged"):
-        r = campaign.RUNS_BY_NAME[run]
-        return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
-                "lift": "on" if r.lift else "off", "state": state, "eps": eps,
-                "eps_sem": 0.001, "eps_drag_balance": db, "eps_rz_k": rz,
-                "eps_rz_k1": rz1}
+    row = summary_row
     rows = [row("alumina-U0.0849", 0.50, 0.52, 0.52, 0.49),
             row("alumina-U0.1220", 0.55, 0.61, 0.60, 0.56),
             row("alumina-U0.1570", 0.64, 0.69, 0.67, 0.63, state="running"),
@@ -535,12 +539,7 @@ def test_voidage_rmse_takes_the_averaged_standard_runs_only():
 def test_a_failed_start_check_moves_that_particle_alone_to_packed_starts():
     """Issue 20: a particle whose start check failed takes its RMSE over its packed runs;
     a passed or pending check keeps the spread runs."""
-    def row(run, eps, sem=0.001, state="averaged"):
-        r = campaign.RUNS_BY_NAME[run]
-        return {"run": run, "particle": r.particle.name, "U_m_s": r.U, "drag": r.drag,
-                "lift": "on" if r.lift else "off", "state": state, "eps": eps,
-                "eps_sem": sem, "eps_drag_balance": 0.70, "eps_rz_k": 0.70,
-                "eps_rz_k1": 0.70}
+    row = summary_row
     rows = [row("alumina-U0.1570", 0.645), row("alumina-U0.1570-packed", 0.646),
             row("alginate-U0.0106", 0.66), row("alginate-U0.0106-packed", 0.64, state="running"),
             row("alginate-U0.00424-packed", 0.50, state="running")]
