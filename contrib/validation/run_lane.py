@@ -5,8 +5,8 @@ other, on 1 rank each, and moves on when a run is done.
     run_lane.py [--chunk 2.0] <run> [<run> ...]      (two lanes at a time on 2 cores)
 
 - A packing (packing-<particle>) runs to its file's time end.
-- A coupled run goes on in chunks of --chunk simulated seconds (run_case.py --time-end,
-  each chunk continuing from the last checkpoint). After each chunk analyse_run.py
+- A coupled run goes on in chunks of --chunk simulated seconds, each from the last
+  checkpoint to that checkpoint's time plus the chunk (run_case.py --time-end). After each chunk analyse_run.py
   (without the frames) applies the protocol. The run is done once its state is
   `averaged` (pseudo-steady, averaged long enough, drift small) or it reaches its file's
   time end. A done run's frames are then analysed at once (analyse_run.py with the
@@ -61,6 +61,23 @@ def simulated(run):
     with open(series) as f:
         rows = list(csv.DictReader(f))
     return float(rows[-1]["time"]) if rows else 0.0
+
+
+def checkpoint_time(run):
+    """The time of the run's last coupled checkpoint, where its next chunk starts (0
+    without one). Read from the checkpoint's index (`time`, a hexadecimal float, so
+    exact): a chunk that a session's end cut off leaves a series past it, and a chunk
+    measured from the series' end would stop off the checkpoints' grid, so that every
+    later chunk computed again the part after its start's checkpoint (0.095 s of each
+    1 s chunk in the sixteenth session)."""
+    index = RUNS_HOME / run / f"output-{run}" / "restart.cfd-dem.checkpoint"
+    if not index.exists():
+        return 0.0
+    for line in index.read_text().splitlines():
+        key, _, value = line.partition(" ")
+        if key == "time":
+            return float.fromhex(value.strip())
+    return 0.0
 
 
 def main(argv=None):
@@ -134,8 +151,9 @@ def main(argv=None):
 
     def chunk(run):
         """One chunk of the run; False when it stopped with an error."""
-        target = min(simulated(run) + a.chunk, time_end(run))
-        say(f"{run}: from {simulated(run):.3f} s to {target:.3f} s")
+        begin = checkpoint_time(run)
+        target = min(begin + a.chunk, time_end(run))
+        say(f"{run}: from {begin:.3f} s to {target:.3f} s")
         if call([str(HERE / "run_case.py"), run, "--time-end", repr(target), "--ranks",
                  str(a.ranks)]).returncode:
             say(f"{run}: stopped with an error (see its log.txt); the lane ends")

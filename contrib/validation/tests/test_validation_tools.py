@@ -199,6 +199,37 @@ def record_lane_calls(run_lane, monkeypatch):
     return calls
 
 
+def write_checkpoint_index(out, t):
+    """A coupled checkpoint's index at time t, as CFDDEMSolver writes it."""
+    (out / "restart.cfd-dem.checkpoint").write_text(
+        "# eunoe-fluid-particles checkpoint (CFDDEMSolver); do not edit\nformat 1\n"
+        f"generation {round(t * 10)}\nranks 2\nstep {round(t * 1000)}\n"
+        f"time {t.hex()}\n")
+
+
+def test_run_lane_starts_each_chunk_at_the_checkpoint_not_at_the_series_end(
+        tmp_path, monkeypatch):
+    """A chunk cut off by a session's end leaves the series at 2.095 s and the last
+    checkpoint at 2.0 s: the next chunk runs from 2.0 s to 3.0 s (on the checkpoints'
+    grid), not to 3.095 s, which would make every later chunk compute 0.095 s twice."""
+    import run_lane
+    monkeypatch.setattr(run_lane, "RUNS_HOME", tmp_path)
+    run = "alginate-U0.00424-packed"
+    out = tmp_path / run / f"output-{run}"
+    out.mkdir(parents=True)
+    assert run_lane.checkpoint_time(run) == 0.0
+    (out / f"{run}_time_series.csv").write_text("time,pressure_drop_Pa\n2.095,43\n")
+    write_checkpoint_index(out, 2.0)
+    assert run_lane.checkpoint_time(run) == 2.0
+    reached = {run: 2.095}
+    answers = ["running", "running", "averaged"]
+    calls = simulate_lane(run_lane, monkeypatch, reached, lambda r: answers.pop(0))
+    write_checkpoint_index(out, 2.0)  # simulate_lane wrote one at the series' end
+    assert run_lane.main(["--chunk", "1", "--ranks", "2", run]) == 0
+    ends = [float(c[c.index("--time-end") + 1]) for c in calls if c[0] == "run_case.py"]
+    assert ends == [3.0, 4.0]
+
+
 def simulate_lane(run_lane, monkeypatch, reached, state_of):
     """The lane's subprocesses, recorded (script name and arguments) instead of run:
     each chunk of run_case.py moves its run's time series to its --time-end (``reached``
@@ -211,6 +242,7 @@ def simulate_lane(run_lane, monkeypatch, reached, state_of):
         out.mkdir(parents=True, exist_ok=True)
         (out / f"{run}_time_series.csv").write_text(
             f"time,pressure_drop_Pa\n{reached[run]},43\n")
+        write_checkpoint_index(out, reached[run])
 
     class Answer:
         returncode = 0
