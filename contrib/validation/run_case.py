@@ -42,6 +42,12 @@ RUNS_HOME = Path(os.environ.get("HOME", "/tmp")) / "eunoe-runs"
 PACKINGS = {f"packing-{name}": p for name, p in campaign.PARTICLES.items()}
 
 
+def coupled_checkpoint(run):
+    """A coupled run's checkpoint index, relative to its folder (run.prm.in's output
+    path and restart filename)."""
+    return f"output-{run}/restart.cfd-dem.checkpoint"
+
+
 def start_voidage(run):
     row = campaign.prediction(run, ROOT / "doc/validation/predictions.csv")
     return float(row[f"eps_{run.drag}"])
@@ -89,7 +95,7 @@ def main(argv=None):
         run = campaign.RUNS_BY_NAME[a.run]
         folder = ROOT / "examples" / run.folder
         program = "eunoe-fluid-particles"
-        checkpoint = f"output-{a.run}/restart.cfd-dem.checkpoint"
+        checkpoint = coupled_checkpoint(a.run)
     run_dir = (a.run_dir or RUNS_HOME / a.run).resolve()
     if run_dir.is_relative_to(ROOT.resolve()):
         raise SystemExit(f"{run_dir}: a run's folder stays outside the work tree (issue 20)")

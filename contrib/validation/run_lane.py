@@ -6,10 +6,10 @@ other, on 1 rank each, and moves on when a run is done.
 
 - A packing (packing-<particle>) runs to its file's time end.
 - A coupled run goes on in chunks of --chunk simulated seconds, each from the last
-  checkpoint to that checkpoint's time plus the chunk (run_case.py --time-end). After each chunk analyse_run.py
-  (without the frames) applies the protocol. The run is done once its state is
-  `averaged` (pseudo-steady, averaged long enough, drift small) or it reaches its file's
-  time end. A done run's frames are then analysed at once (analyse_run.py with the
+  checkpoint to that checkpoint's time plus the chunk (run_case.py --time-end). After
+  each chunk analyse_run.py (without the frames) applies the protocol. The run is done
+  once its state is `averaged` (pseudo-steady, averaged long enough, drift small) or it
+  reaches its file's time end. A done run's frames are then analysed at once (analyse_run.py with the
   frames, slip_deficit.py), before its folder can be lost.
 - A run that already has a time series (continued from an earlier lane) is analysed
   before its next chunk, and is done without one if the protocol says so.
@@ -50,7 +50,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import campaign  # noqa: E402
-from run_case import PACKINGS, RUNS_HOME  # noqa: E402
+from run_case import PACKINGS, RUNS_HOME, coupled_checkpoint  # noqa: E402
 
 
 def simulated(run):
@@ -70,7 +70,7 @@ def checkpoint_time(run):
     measured from the series' end would stop off the checkpoints' grid, so that every
     later chunk computed again the part after its start's checkpoint (0.095 s of each
     1 s chunk in the sixteenth session)."""
-    index = RUNS_HOME / run / f"output-{run}" / "restart.cfd-dem.checkpoint"
+    index = RUNS_HOME / run / coupled_checkpoint(run)
     if not index.exists():
         return 0.0
     for line in index.read_text().splitlines():
