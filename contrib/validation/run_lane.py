@@ -9,8 +9,8 @@ other, on 1 rank each, and moves on when a run is done.
   checkpoint to that checkpoint's time plus the chunk (run_case.py --time-end). After
   each chunk analyse_run.py (without the frames) applies the protocol. The run is done
   once its state is `averaged` (pseudo-steady, averaged long enough, drift small) or it
-  reaches its file's time end. A done run's frames are then analysed at once (analyse_run.py with the
-  frames, slip_deficit.py), before its folder can be lost.
+  reaches its file's time end. A done run's frames are then analysed at once
+  (analyse_run.py with the frames, slip_deficit.py), before its folder can be lost.
 - A run that already has a time series (continued from an earlier lane) is analysed
   before its next chunk, and is done without one if the protocol says so.
 - A done run's folder $HOME/eunoe-runs/<run>/ gets `finished` once its frames are
