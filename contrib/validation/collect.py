@@ -56,6 +56,8 @@ LAW_CURVES = (("rong", "drag balance, Rong", "-"),
               ("beetstra", "drag balance, Beetstra", "-."),
               ("gidaspow", "drag balance, Gidaspow", ":"),
               ("gidaspow_lethe", "drag balance, Gidaspow / eps (Lethe)", (0, (1, 3))))
+# The thesis's pressure drops from its inputs, over the column's circle (Chapter 6).
+THESIS_DP_PA = {"alumina": "3607 Pa", "alginate": "43.0 Pa, 1.1 kg"}
 # The drag-law comparison (thesis Fig. 6.12) is at this inlet velocity (alumina).
 DRAG_LAW_U = 0.122
 
@@ -229,45 +231,53 @@ def main():
 
     plot_voidage(rows, read_csv(DOC / "curves.csv"))
 
-    # Pressure drop against time.
-    fig, ax = plt.subplots(figsize=(8, 4.2))
-    for run in campaign.RUNS:
-        ts = DOC / run.name / "time_series.csv"
-        if not ts.exists():
-            continue
-        s = read_csv(ts)
-        t = np.array([float(r["time"]) for r in s])
-        dp = np.array([float(r["pressure_drop_Pa"]) for r in s])
-        expected = run.particle.buoyant_weight_per_area(campaign.AREA_MESH)
-        line, = ax.plot(t, dp / expected, lw=0.8, label=run.name)
-    ax.axhline(1.0, color="k", lw=1, label="buoyant weight / mesh section (Eq. 6.35)")
-    ax.axhline(campaign.AREA_MESH / campaign.AREA_CIRCLE, color="k", ls=":", lw=1,
-               label="buoyant weight / circle (thesis's 3607 Pa)")
-    ax.set_ylim(0.8, 1.1)
-    finish(fig, [ax], "t (s)", "pressure drop / buoyant weight per area", "pressure_drop.png")
+    # Pressure drop against time: a panel per particle, so that the default colour
+    # cycle (10 colours) never gives two runs of one panel the same colour.
+    names = list(campaign.PARTICLES)
+    fig, axes = plt.subplots(1, len(names), figsize=(13, 4.2))
+    for ax, name in zip(axes, names):
+        for run in campaign.RUNS:
+            ts = DOC / run.name / "time_series.csv"
+            if run.particle.name != name or not ts.exists():
+                continue
+            s = read_csv(ts)
+            t = np.array([float(r["time"]) for r in s])
+            dp = np.array([float(r["pressure_drop_Pa"]) for r in s])
+            expected = run.particle.buoyant_weight_per_area(campaign.AREA_MESH)
+            ax.plot(t, dp / expected, lw=0.8, label=run.name)
+        ax.axhline(1.0, color="k", lw=1, label="buoyant weight / mesh section (Eq. 6.35)")
+        ax.axhline(campaign.AREA_MESH / campaign.AREA_CIRCLE, color="k", ls=":", lw=1,
+                   label="buoyant weight / circle (the thesis's basis: "
+                   f"{THESIS_DP_PA[name]})")
+        ax.set_ylim(0.8, 1.1)
+        ax.set_title(name)
+    finish(fig, axes, "t (s)", "pressure drop / buoyant weight per area",
+           "pressure_drop.png")
 
-    # Radial profiles.
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    # Radial profiles: a row per particle (their velocities differ 20-fold).
+    fig, axes = plt.subplots(len(names), 3, figsize=(14, 4 * len(names)), squeeze=False)
     any_profile = False
-    for run in campaign.RUNS:
-        pr = DOC / run.name / "radial_profile.csv"
-        if not pr.exists():
-            continue
-        any_profile = True
-        s = read_csv(pr)
-        r = np.array([float(x["r_m"]) for x in s]) / campaign.RADIUS
-        axes[0].plot(r, [float(x["eps"]) for x in s], "o-", ms=3, label=run.name)
-        axes[1].plot(r, [float(x["u_x_m_s"]) for x in s], "o-", ms=3, label=run.name)
-        if "v_p_x_m_s" in s[0]:
-            axes[2].plot(r, [float(x["v_p_x_m_s"]) for x in s], "o-", ms=3, label=run.name)
-    if any_profile:
-        axes[0].set_ylabel("void fraction (bed region)")
-        axes[1].set_ylabel("axial fluid velocity u_x (m/s)")
-        axes[2].set_ylabel("mean axial particle velocity (m/s)")
-        axes[2].axhline(0.0, color="0.6", lw=0.8)
-        for ax in axes:
+    for row, name in zip(axes, names):
+        for run in campaign.RUNS:
+            pr = DOC / run.name / "radial_profile.csv"
+            if run.particle.name != name or not pr.exists():
+                continue
+            any_profile = True
+            s = read_csv(pr)
+            r = np.array([float(x["r_m"]) for x in s]) / campaign.RADIUS
+            row[0].plot(r, [float(x["eps"]) for x in s], "o-", ms=3, label=run.name)
+            row[1].plot(r, [float(x["u_x_m_s"]) for x in s], "o-", ms=3, label=run.name)
+            if "v_p_x_m_s" in s[0]:
+                row[2].plot(r, [float(x["v_p_x_m_s"]) for x in s], "o-", ms=3,
+                            label=run.name)
+        row[0].set_ylabel(f"{name}: void fraction (bed region)")
+        row[1].set_ylabel(f"{name}: axial fluid velocity u_x (m/s)")
+        row[2].set_ylabel(f"{name}: mean axial particle velocity (m/s)")
+        row[2].axhline(0.0, color="0.6", lw=0.8)
+        for ax in row:
             ax.axvline(0.8, color="0.6", lw=0.8)
-        finish(fig, axes, "r / R", None, "radial_profiles.png")
+    if any_profile:
+        finish(fig, axes.ravel(), "r / R", None, "radial_profiles.png")
     else:
         plt.close(fig)
 
