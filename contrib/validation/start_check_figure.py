@@ -6,7 +6,7 @@
 The start check (campaign.start_check) compares two averaged voidages. While the packed
 run still moves, or when the two disagree, what matters is why: this draws both runs
 from their committed files in doc/validation/<run>/ (time_series.csv, and slip_history.csv
-or else slip.csv from slip_deficit.py where one exists) into
+with slip_continuation.csv, or else slip.csv, from slip_deficit.py where one exists) into
 doc/validation/start_check_<packed run>.png:
 
 - the bed height;
@@ -45,6 +45,25 @@ def block_means(t, y, length):
     return np.array(centres), np.array(means)
 
 
+def slip_rows(folder):
+    """slip_deficit.py's rows for the figure: slip_history.csv (from the run's start,
+    kept beside the window's slip.csv) followed by slip_continuation.csv's later rows
+    (a run that went on past an earlier window), or else slip.csv; None when there is
+    none. Rows of the continuation at or before the history's last time are left out,
+    so that time increases."""
+    history = folder / "slip_history.csv"
+    if not history.exists():
+        single = folder / "slip.csv"
+        return np.genfromtxt(single, delimiter=",", names=True) if single.exists() else None
+    rows = np.atleast_1d(np.genfromtxt(history, delimiter=",", names=True))
+    more = folder / "slip_continuation.csv"
+    if more.exists():
+        later = np.atleast_1d(np.genfromtxt(more, delimiter=",", names=True))
+        later = later[later["time"] > rows["time"][-1]]
+        rows = np.concatenate([rows, later[list(rows.dtype.names)]])
+    return rows
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("packed", nargs="?", default="alginate-U0.0106-packed",
@@ -66,13 +85,9 @@ def main(argv=None):
         tc, eps = block_means(s["time"], s["bed_voidage"], 0.5)
         axes[1].plot(tc, eps, color=colour, lw=1,
                      label=f"{name}: pressure slope, 0.5 s means")
-        # slip_history.csv: slip_deficit.py's rows from the run's start (kept beside the
-        # window's slip.csv, which the voidage plot's summary comes from).
-        slip = next((p for p in (DOC / name / "slip_history.csv", DOC / name / "slip.csv")
-                     if p.exists()), None)
-        if slip is None:
+        f = slip_rows(DOC / name)
+        if f is None:
             continue
-        f = np.genfromtxt(slip, delimiter=",", names=True)
         axes[1].plot(f["time"], f["eps_p"], color=colour, ls="--", lw=1,
                      label=f"{name}: particles' mean void fraction")
         balance = [drag_balance(run.drag, u, run.particle) for u in f["U_eff"]]

@@ -787,3 +787,21 @@ def test_block_means_of_a_line_are_its_values_at_the_block_centres():
     centres, means = block_means(t, y, 0.5)
     assert np.allclose(centres, [0.75, 1.25, 1.75, 2.25, 2.75])
     assert np.allclose(means, 0.6 + 0.01 * centres, atol=1e-12)
+
+
+def test_slip_rows_join_the_history_and_the_later_continuation(tmp_path):
+    # The figure's slip rows: the history from the start, then only the continuation's
+    # rows after the history's end (its first rows repeat the history's last frame), in
+    # the history's columns; time must increase for the lines to be drawn right.
+    from start_check_figure import slip_rows
+    (tmp_path / "slip_history.csv").write_text("time,U_eff,eps_p\n1,0.1,0.5\n2,0.2,0.6\n")
+    (tmp_path / "slip_continuation.csv").write_text(
+        "time,extra,U_eff,eps_p\n2,9,0.25,0.65\n2.5,9,0.3,0.7\n3,9,0.4,0.8\n")
+    rows = slip_rows(tmp_path)
+    assert list(rows["time"]) == [1, 2, 2.5, 3]
+    assert list(rows["U_eff"]) == [0.1, 0.2, 0.3, 0.4]
+    assert rows.dtype.names == ("time", "U_eff", "eps_p")
+    (tmp_path / "slip_continuation.csv").unlink()
+    assert list(slip_rows(tmp_path)["time"]) == [1, 2]
+    (tmp_path / "slip_history.csv").unlink()
+    assert slip_rows(tmp_path) is None
